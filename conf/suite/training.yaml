@@ -1,0 +1,4 @@
+# The unbounded training distribution; pick an explicit range.
+name: training
+start: 0
+stop: 100

@@ -1,0 +1,47 @@
+"""Unicycle robot kinematics with the paper's limits enforced on every command.
+
+The environment step is CrowdNav's unicycle update (sogudiff-facts 2.1): the
+commanded turn rate ``omega`` gives the heading change ``r = omega * dt``, which is
+applied first; the robot then moves ``v * dt`` along the new heading.  Before that,
+the command is clipped to the limits of :class:`envs.types.RobotLimits`:
+
+* ``v in [v_min, v_max]`` and ``|omega| <= omega_max``;
+* ``|v - v_prev| <= accel_max * dt`` and ``|omega - omega_prev| <= alpha_max * dt``.
+
+Clipping is not an error (every planner gets the same robot); it is recorded in the
+episode log as the difference between the commanded and the applied action.  A
+NaN or infinite command raises ``ValueError``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from envs.geometry import wrap_angle
+from envs.types import RobotLimits
+
+
+def enforce_limits(v: float, omega: float, v_prev: float, omega_prev: float, dt: float,
+                   limits: RobotLimits) -> tuple[float, float]:
+    """Clip a commanded (v, omega) to the speed, turn-rate and acceleration limits."""
+    if not (math.isfinite(v) and math.isfinite(omega)):
+        raise ValueError(f"action must be finite, got (v, omega) = ({v!r}, {omega!r})")
+    dv = limits.accel_max * dt
+    dw = limits.alpha_max * dt
+    v_lo = max(limits.v_min, v_prev - dv)
+    v_hi = min(limits.v_max, v_prev + dv)
+    if v_lo > v_hi:  # the previous speed was outside the range (e.g. a scene's v0); move toward it
+        v_lo = v_hi = min(max(v_prev, limits.v_min), limits.v_max)
+    w_lo = max(-limits.omega_max, omega_prev - dw)
+    w_hi = min(limits.omega_max, omega_prev + dw)
+    if w_lo > w_hi:
+        w_lo = w_hi = min(max(omega_prev, -limits.omega_max), limits.omega_max)
+    return float(min(max(v, v_lo), v_hi)), float(min(max(omega, w_lo), w_hi))
+
+
+def unicycle_step(state: np.ndarray, v: float, omega: float, dt: float) -> np.ndarray:
+    """One CrowdNav unicycle step from ``state = (x, y, theta, v, omega)`` with an applied (v, omega)."""
+    theta = float(wrap_angle(state[2] + omega * dt))
+    return np.array([state[0] + v * dt * math.cos(theta), state[1] + v * dt * math.sin(theta), theta, v, omega])
