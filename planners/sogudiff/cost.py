@@ -493,6 +493,14 @@ def _social_kernel(states, peds, pairs, d_prox, prox_w, tau_a, s_pass, d_grp, gr
                 for q in range(6):
                     mx[q, i] = 0.0
                 act[i] = 0.0
+            if t < H:
+                for j in range(M):
+                    ox = pjx[t, j]
+                    oy = pjy[t, j]
+                    for i in range(n):
+                        dx = rx_[t, i] - ox
+                        dy = ry_[t, i] - oy
+                        md2[i] = min(md2[i], dx * dx + dy * dy)
             for j in range(M):
                 ox = pjx[t, j]
                 oy = pjy[t, j]
@@ -509,17 +517,16 @@ def _social_kernel(states, peds, pairs, d_prox, prox_w, tau_a, s_pass, d_grp, gr
                     ry = ry_[t, i] - oy
                     d2 = rx * rx + ry * ry
                     d = max(math.sqrt(d2), 1e-4)
-                    if t < H:
-                        md2[i] = min(md2[i], d2)
+                    inv_d = 1.0 / d
                     rel_par = rx * hxj + ry * hyj
                     sigma = ry * hxj - rx * hyj
                     # prox / rear
                     zone = min(max((d_prox - d) * inv_prox_w, 0.0), 1.0)
-                    brear = min(max(-rel_par / d, 0.0), 1.0) * movj
+                    brear = min(max(-rel_par * inv_d, 0.0), 1.0) * movj
                     mx[0, i] = max(mx[0, i], zone)
                     mx[1, i] = max(mx[1, i], brear * zone)
                     # side
-                    hinge = min(max((R_C - sgn * sigma) / (2.0 * R_C), 0.0), 1.0)
+                    hinge = min(max((R_C - sgn * sigma) * (0.5 / R_C), 0.0), 1.0)
                     g_on = gj if d < D_SOC else 0.0
                     mx[2, i] = max(mx[2, i], g_on * hinge)
                     # ttc
@@ -529,16 +536,20 @@ def _social_kernel(states, peds, pairs, d_prox, prox_w, tau_a, s_pass, d_grp, gr
                     Bq = 2.0 * (rx * vrx + ry * vry)
                     C = d2 - rc2
                     disc = Bq * Bq - 4.0 * A * C
-                    tau = (-Bq - math.sqrt(max(disc, 0.0))) / (2.0 * max(A, 1e-8))
-                    sev = 1.0 / ((1.0 + tau / tau_a) * (1.0 + tau / tau_a))
-                    ok = (A > 1e-8) and (Bq < 0.0) and (disc >= 0.0)
-                    sev = sev if ok else 0.0
+                    # (1 + tau / tau_a)^-2 with tau = num / (2A), written with a single division
+                    num = -Bq - math.sqrt(max(disc, 0.0))
+                    den = 2.0 * max(A, 1e-8) * tau_a
+                    q = den / max(den + num, 1e-12)
+                    sev = q * q
+                    sev = sev if A > 1e-8 else 0.0
+                    sev = sev if Bq < 0.0 else 0.0
+                    sev = sev if disc >= 0.0 else 0.0
                     sev = 1.0 if C <= 0.0 else sev
                     mx[3, i] = max(mx[3, i], sev)
                     # cut
-                    inside = 1.0 if (rel_par > 0.0 and rel_par < capj) else 0.0
-                    inside *= movj
-                    lat = min(max(1.0 - abs(sigma) / D_PER, 0.0), 1.0)
+                    inside = movj if rel_par > 0.0 else 0.0
+                    inside = inside if rel_par < capj else 0.0
+                    lat = min(max(1.0 - abs(sigma) * (1.0 / D_PER), 0.0), 1.0)
                     vr_par = rvx_[t, i] * hxj + rvy_[t, i] * hyj
                     block = min(max(1.0 - vr_par * ivj, 0.0), 1.0)
                     mx[4, i] = max(mx[4, i], inside * lat * block)

@@ -1,0 +1,119 @@
+"""Speed benchmarks, printed as tables of medians (never asserted in unit tests).
+
+    python -m bench.perf env          # ORCA step, env step, env steps/s, evaluator overhead
+    python -m bench.perf all
+
+Each figure is a median over repeats; ratios compare against a baseline measured
+in the same process, because the machines are noisy.
+"""
+
+from __future__ import annotations
+
+import argparse
+import statistics
+import tempfile
+import time
+from typing import Callable
+
+import numpy as np
+
+
+def _median_us(fn: Callable[[], None], repeats: int) -> tuple[float, float]:
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    times.sort()
+    return 1e6 * statistics.median(times), 1e6 * times[int(0.9 * (len(times) - 1))]
+
+
+def print_table(title: str, header: list[str], rows: list[list]) -> None:
+    print(f"\n### {title}\n")
+    print("| " + " | ".join(header) + " |")
+    print("|" + "|".join("---" for _ in header) + "|")
+    for r in rows:
+        print("| " + " | ".join(f"{v:.1f}" if isinstance(v, float) else str(v) for v in r) + " |")
+
+
+def bench_env(num_scenes: int = 50, repeats: int = 2000) -> None:
+    from envs.orca import benchmark_orca
+    from envs.scenarios import get_scene
+    from envs.simulator import CrowdSim, SimConfig
+
+    rows = []
+    for n in (5, 10, 50):
+        r = benchmark_orca(num_agents=n, repeats=repeats, seed=0)
+        rows.append([n, r["median_us"], r["p90_us"], {5: "-", 10: "66", 50: "510"}[n]])
+    print_table("ORCA pedestrian step (all agents, one call)", ["agents", "median us", "p90 us",
+                                                                 "C++ RVO2 binding us (target)"], rows)
+
+    # env step: constant action on random_crowd scenes
+    step_times, eps_steps, eps_time = [], 0, 0.0
+    for i in range(num_scenes):
+        sim = CrowdSim(get_scene("random_crowd", i), SimConfig())
+        t_ep = time.perf_counter()
+        while not sim.done:
+            t0 = time.perf_counter()
+            sim.step(0.5, 0.1)
+            sim.observation()
+            step_times.append(time.perf_counter() - t0)
+        eps_time += time.perf_counter() - t_ep
+        eps_steps += sim.step_count
+    print_table("Environment step (random_crowd, constant action, step + observation)",
+                ["scenes", "median us/step", "p90 us/step", "steps/s"],
+                [[num_scenes, 1e6 * float(np.median(step_times)), 1e6 * float(np.quantile(step_times, 0.9)),
+                  eps_steps / eps_time]])
+
+    # evaluator overhead for the ORCA baseline: the bare loop vs bench.evaluate.evaluate
+    from omegaconf import OmegaConf
+
+    from baselines.orca_planner import OrcaPlanner
+    from bench.evaluate import evaluate
+    from bench.runner import scene_info
+
+    def bare():
+        planner = OrcaPlanner()
+        cfg = SimConfig()
+        for i in range(num_scenes):
+            sc = get_scene("random_crowd", i)
+            sim = CrowdSim(sc, cfg)
+            planner.reset(scene_info(sc, cfg, 0, i))
+            while not sim.done:
+                v, w = planner.act(sim.observation())
+                sim.step(v, w)
+
+    def full():
+        cfg = OmegaConf.create({
+            "planner": {"_target_": "baselines.orca_planner.OrcaPlanner"},
+            "suite": {"name": "random_crowd", "start": 0, "stop": num_scenes},
+            "env": {}, "run": {"batch_size": 32, "seed": 0, "save_logs": False, "progress": False},
+        })
+        with tempfile.TemporaryDirectory() as d:
+            evaluate(cfg, d)
+
+    bare()  # warm-up (numba, imports)
+    tb, tf = [], []
+    for _ in range(3):
+        t0 = time.perf_counter(); bare(); tb.append(time.perf_counter() - t0)  # noqa: E702
+        t0 = time.perf_counter(); full(); tf.append(time.perf_counter() - t0)  # noqa: E702
+    b, f = statistics.median(tb), statistics.median(tf)
+    print_table(f"Evaluator overhead, ORCA baseline, {num_scenes} random_crowd episodes (median of 3)",
+                ["bare env+planner loop s", "bench.evaluate s", "ratio", "target"],
+                [[b, f, f"{f / b:.3f}", "<= 1.10"]])
+
+
+SECTIONS = {"env": bench_env}
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("section", choices=sorted(SECTIONS) + ["all"])
+    args = parser.parse_args(argv)
+    names = sorted(SECTIONS) if args.section == "all" else [args.section]
+    for name in names:
+        SECTIONS[name]()
+
+
+if __name__ == "__main__":
+    main()

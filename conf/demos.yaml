@@ -1,0 +1,20 @@
+# python -m planners.sogudiff.demos  (one job = one shard; sweep shard=... for the whole data set)
+out_dir: data/demos/single_axis
+arm: single_axis          # single_axis (released model's labels) | joint (ablation)
+shard: 0
+scenes_per_shard: 250     # training-suite scenes [first_scene + shard*scenes_per_shard, ...)
+first_scene: 0
+styles_per_scene: 6       # neutral + 5 draws of the arm
+corner_prob: 0.2          # joint arm: probability of a (+-1)^4 corner style
+budget: default           # planners.sogudiff.expert.BUDGETS key: default | paper
+seed: 0
+progress: true
+
+hydra:
+  run:
+    dir: ${out_dir}/.hydra_runs/shard_${shard}
+  sweep:
+    dir: ${out_dir}/.hydra_runs
+    subdir: shard_${shard}
+  job:
+    chdir: false

@@ -1,0 +1,194 @@
+"""Demonstration generator: style-labelled expert trajectories from the ``training`` suite.
+
+A Hydra app; each job writes one shard, so a sweep over shards runs in parallel
+locally (joblib) or on a cluster (submitit)::
+
+    python -m planners.sogudiff.demos -m shard='range(0,48)' hydra/launcher=joblib   # ~100k single-axis demos
+    python -m planners.sogudiff.demos arm=joint out_dir=data/demos/joint shard=0     # the joint-label ablation arm
+    python -m planners.sogudiff.demos_card data/demos/single_axis                    # manifest + data-set card
+
+Per scene (paper Sec. IV-D, sogudiff-facts 3.6): the neutral style plus
+``styles_per_scene - 1`` further styles.  Arm ``single_axis``: one axis drawn
+uniformly, its value U(-1, 1), the others 0 (the released model's labels).  Arm
+``joint``: all four axes U(-1, 1), or a random corner (+-1)^4 with probability
+``corner_prob``.  The :class:`~planners.sogudiff.expert.SamplingExpert` returns
+several distinct low-cost modes per (scene, style); each mode is one
+demonstration.  A scene whose best answer is the braking sequence is stored
+with ``stopping = True``.
+
+Shard file ``shard_XXXXX.npz`` (fields documented in
+:mod:`planners.sogudiff.dataset`): ``traj_xy [K,32,2]``, ``start [K,2]``,
+``goal [K,2]``, ``obstacles [K,10,4]``, ``obstacle_mask [K,10]``,
+``scene_map_index [K]``, ``maps [S,50,50]``, ``has_map [K]``, ``style [K,4]``,
+``arm [K]``, ``cost [K]``, ``stopping [K]``, ``scene_id [K]``, ``mode [K]``,
+written atomically with a ``shard_XXXXX.json`` sidecar (counts and timing).
+A finished shard is skipped on rerun (resumable shard by shard).  The output
+directory's ``generator.json`` pins the generator version and config; a job
+with a different config is refused.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from omegaconf import DictConfig, OmegaConf
+
+GENERATOR_VERSION = 1
+ARMS = {"neutral": 0, "axis": 1, "joint": 2, "corner": 3}
+ARM_CHOICES = ("single_axis", "joint")
+NUM_SLOTS = 10
+
+
+def draw_styles(rng: np.random.Generator, arm: str, n: int, corner_prob: float = 0.2) -> list[tuple[np.ndarray, int]]:
+    """``n`` (style, arm code) pairs for one scene: neutral first, then ``n - 1`` draws of ``arm``."""
+    if arm not in ARM_CHOICES:
+        raise ValueError(f"arm = {arm!r}; allowed: {list(ARM_CHOICES)}")
+    out = [(np.zeros(4), ARMS["neutral"])]
+    for _ in range(n - 1):
+        s = np.zeros(4)
+        if arm == "single_axis":
+            s[int(rng.integers(4))] = rng.uniform(-1.0, 1.0)
+            out.append((s, ARMS["axis"]))
+        elif rng.random() < corner_prob:
+            out.append((rng.choice([-1.0, 1.0], size=4), ARMS["corner"]))
+        else:
+            out.append((rng.uniform(-1.0, 1.0, size=4), ARMS["joint"]))
+    return out
+
+
+def ego_conditioning(scene):
+    """Robot-centric conditioning of a scene at t = 0 (sogudiff-facts 3.7, 9.1).
+
+    Returns (start [2], goal [2], obstacles [10,4], mask [10], map [50,50] uint8, has_map)
+    from the simulator's own observation, so training and deployment share one convention.
+    """
+    from envs.simulator import CrowdSim, SimConfig
+
+    obs = CrowdSim(scene, SimConfig(num_observed=NUM_SLOTS)).observation()
+    start = np.array([obs.robot[3], obs.robot[4]], dtype=np.float32)
+    return (start, obs.ego_goal().astype(np.float32), obs.ego_pedestrians().astype(np.float32),
+            obs.pedestrian_mask.copy(), (obs.local_map > 0.5).astype(np.uint8), bool(obs.has_map))
+
+
+def generator_config(cfg: DictConfig) -> dict:
+    keys = ("arm", "scenes_per_shard", "first_scene", "styles_per_scene", "budget", "seed", "corner_prob")
+    return {"version": GENERATOR_VERSION, **{k: OmegaConf.to_container(cfg)[k] for k in keys}}
+
+
+def check_generator(out_dir: Path, gen: dict) -> None:
+    """Write ``generator.json`` on first use; refuse a directory made by a different config."""
+    path = out_dir / "generator.json"
+    if path.exists():
+        old = json.loads(path.read_text())
+        if old != gen:
+            diff = sorted(k for k in set(old) | set(gen) if old.get(k) != gen.get(k))
+            raise ValueError(f"{out_dir} holds demonstrations from a different generator config (differs in {diff}: "
+                             f"{ {k: old.get(k) for k in diff} } vs { {k: gen.get(k) for k in diff} }); use another "
+                             f"out_dir")
+    else:
+        out_dir.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(".tmp")
+        tmp.write_text(json.dumps(gen, indent=1, sort_keys=True))
+        os.replace(tmp, path)
+
+
+def generate_shard(cfg: DictConfig) -> Path:
+    """Generate (or skip, when done) the shard ``cfg.shard``."""
+    from envs.scenarios import get_scene
+    from planners.sogudiff.expert import SamplingExpert, get_budget
+
+    if cfg.arm not in ARM_CHOICES:
+        raise ValueError(f"arm = {cfg.arm!r}; allowed: {list(ARM_CHOICES)}")
+    get_budget(cfg.budget)
+    if int(cfg.styles_per_scene) < 1 or int(cfg.scenes_per_shard) < 1 or int(cfg.shard) < 0:
+        raise ValueError("styles_per_scene, scenes_per_shard must be >= 1 and shard >= 0")
+    out_dir = Path(cfg.out_dir)
+    gen = generator_config(cfg)
+    check_generator(out_dir, gen)
+    shard = int(cfg.shard)
+    path = out_dir / f"shard_{shard:05d}.npz"
+    side = out_dir / f"shard_{shard:05d}.json"
+    if path.exists() and side.exists():
+        print(f"[demos] shard {shard} already done: {path}")
+        return path
+    expert = SamplingExpert(budget=cfg.budget, seed=int(cfg.seed))
+    first = int(cfg.first_scene) + shard * int(cfg.scenes_per_shard)
+    scene_ids = range(first, first + int(cfg.scenes_per_shard))
+    fields = {k: [] for k in ("traj_xy", "start", "goal", "obstacles", "obstacle_mask", "scene_map_index",
+                              "has_map", "style", "arm", "cost", "stopping", "scene_id", "mode")}
+    maps = []
+    t0 = time.perf_counter()
+    progress = None
+    if bool(cfg.get("progress", True)):
+        from tqdm import tqdm
+
+        progress = tqdm(total=len(scene_ids), desc=f"shard {shard}", unit="scene", file=sys.stderr,
+                        mininterval=2.0)
+    for sid in scene_ids:
+        scene = get_scene("training", sid)
+        start, goal, obst, mask, occ, has_map = ego_conditioning(scene)
+        rng = np.random.default_rng([int(cfg.seed), sid, 7])
+        styles = draw_styles(rng, cfg.arm, int(cfg.styles_per_scene), float(cfg.corner_prob))
+        results = expert.plan_styles(float(start[0]), float(start[1]), goal, obst[mask],
+                                     occ if has_map else None, [s for s, _ in styles], rng_seed=sid)
+        map_index = len(maps)
+        maps.append(occ)
+        for (style, arm_code), res in zip(styles, results):
+            for k, mode in enumerate(res.modes):
+                fields["traj_xy"].append(mode.traj_full[:, :2].astype(np.float32))
+                fields["start"].append(start)
+                fields["goal"].append(goal)
+                fields["obstacles"].append(obst)
+                fields["obstacle_mask"].append(mask)
+                fields["scene_map_index"].append(map_index)
+                fields["has_map"].append(has_map)
+                fields["style"].append(style.astype(np.float32))
+                fields["arm"].append(arm_code)
+                fields["cost"].append(np.float32(mode.cost))
+                fields["stopping"].append(bool(res.stopping_optimal))
+                fields["scene_id"].append(sid)
+                fields["mode"].append(k)
+        if progress is not None:
+            progress.update(1)
+    if progress is not None:
+        progress.close()
+    dtypes = {"scene_map_index": np.int32, "has_map": bool, "arm": np.int8, "cost": np.float32, "stopping": bool,
+              "scene_id": np.int64, "mode": np.int8, "obstacle_mask": bool}
+    arrays = {k: np.asarray(v, dtype=dtypes.get(k, np.float32)) for k, v in fields.items()}
+    arrays["maps"] = np.asarray(maps, dtype=np.uint8).reshape(-1, 50, 50)
+    tmp = out_dir / f".shard_{shard:05d}.tmp.npz"
+    np.savez_compressed(tmp, **arrays)
+    os.replace(tmp, path)
+    elapsed = time.perf_counter() - t0
+    counts = {name: int(np.sum(arrays["arm"] == code)) for name, code in ARMS.items()}
+    meta = {"shard": shard, "scenes": [first, first + len(scene_ids)], "samples": int(arrays["arm"].shape[0]),
+            "counts": counts, "stopping": int(arrays["stopping"].sum()), "seconds": elapsed,
+            "config_hash": hashlib.sha1(json.dumps(gen, sort_keys=True).encode()).hexdigest()[:12]}
+    side.write_text(json.dumps(meta, indent=1))
+    print(f"[demos] shard {shard}: {meta['samples']} demonstrations from {len(scene_ids)} scenes in "
+          f"{elapsed:.1f} s -> {path}")
+    return path
+
+
+def _hydra_main():
+    import hydra
+
+    @hydra.main(version_base="1.3", config_path="../../conf", config_name="demos")
+    def app(cfg: DictConfig):
+        generate_shard(cfg)
+
+    return app
+
+
+def main():
+    _hydra_main()()
+
+
+if __name__ == "__main__":
+    main()
