@@ -54,12 +54,16 @@ def _finite_action(action) -> tuple[float, float]:
     return v, w
 
 
-def _step_info(planner) -> dict:
-    fn = getattr(planner, "step_info", None)
-    if fn is None:
-        return {}
+def _step_info(planner, episode_id=None) -> dict:
+    """Numeric per-step diagnostics: ``step_info_for(episode_id)`` in lockstep mode when the planner has it,
+    else ``step_info()``."""
+    fn = getattr(planner, "step_info_for", None) if episode_id is not None else None
     try:
-        info = fn() or {}
+        if fn is not None:
+            info = fn(episode_id) or {}
+        else:
+            fn = getattr(planner, "step_info", None)
+            info = (fn() or {}) if fn is not None else {}
     except Exception:  # diagnostics must never break a run
         return {}
     return {k: v for k, v in info.items() if isinstance(v, (int, float, bool, np.number))}
@@ -112,8 +116,8 @@ def _run_lockstep(planner, scenes: list[Scene], config: SimConfig, seeds: list[i
                 sims[i].mark_error(tb)
             break
         latency = (time.perf_counter() - t0) / len(running)
-        info = _step_info(planner)
         for i, action in zip(running, actions):
+            info = _step_info(planner, ids[i])
             try:
                 v, w = _finite_action(action)
             except Exception:

@@ -166,7 +166,7 @@ class CrowdNavEnv(gym.Env):
         from envs.render import draw_frame
 
         fig, ax = plt.subplots(figsize=(5, 5), dpi=80)
-        draw_frame(ax, self.sim.log(), t=self.sim.step_count)
+        draw_frame(ax, self.sim.log(), t=self.sim.step_count, scene=self.sim.scene)
         fig.canvas.draw()
         img = np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
         plt.close(fig)

@@ -73,16 +73,15 @@ def test_swept_collision_catches_fast_crossing():
     assert swept_min_distance(r0, r1, p0, p1)[0] == pytest.approx(0.0, abs=1e-12)
 
 
-def test_fast_crossing_pedestrian_collides_in_sim():
-    # a pedestrian at 4 m/s crossing the robot's path: per-step end checks would miss it
-    ped = (0.125 + 0.0, 0.5, 0.0, -4.0)
-    sc = make_scene(v0=1.0, peds=[ped], ped_goals=[(0.125, -30.0)], speeds=[4.0])
+def test_fast_passing_pedestrian_collides_in_sim():
+    # head-on at 1 m/s each with a 0.46 m lateral offset: the centres are 0.52 m apart (> 0.5) at both
+    # ends of the step, but 0.46 m apart mid-step, so a per-step end check would miss the collision.
+    sc = make_scene(v0=1.0, peds=[(0.25, -0.46, -1.0, 0.0)], ped_goals=[(-30.0, -0.46)], speeds=[1.0])
     sim = CrowdSim(sc, SimConfig())
-    sim.ped_vel[:] = [0.0, -4.0]
     res = sim.step(1.0, 0.0)
     end_d = np.linalg.norm(sim.robot[:2] - sim.ped_pos[0])
+    assert end_d > 0.5 and np.linalg.norm(sc.ped_positions[0]) > 0.5
     assert res.outcome is Outcome.COLLISION
-    assert end_d > 0.5  # the end-of-step check alone would have missed it
 
 
 def test_map_collision_terminates():

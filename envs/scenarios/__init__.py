@@ -1,0 +1,98 @@
+"""Seeded scenario suites: each scene is a deterministic function of (suite, index).
+
+Suites (DESIGN.md section 4, sogudiff-facts 2.2-2.6, baselines-facts 1.1):
+
+========================  =======  ======================================================
+name                      size     module
+========================  =======  ======================================================
+``random_crowd``          500      :mod:`envs.scenarios.random_crowd` (paper comparison set)
+``geometric``             500      :mod:`envs.scenarios.geometric` (paper style set)
+``geometric_100``         100      stratified subset of ``geometric`` (32/26/22/12/8)
+``circle_crossing``       500      :mod:`envs.scenarios.circle_crossing` (CrowdNav test set)
+``training``              None     :mod:`envs.scenarios.training` (unbounded stream)
+``yaml:<path>``           file     :mod:`envs.scenarios.yaml_suite` (a user's own scenes)
+========================  =======  ======================================================
+"""
+
+from __future__ import annotations
+
+from typing import Callable, Iterator, Optional
+
+from envs.scenarios import circle_crossing, geometric, random_crowd, training
+from envs.scenarios.common import check_index
+from envs.scenarios.yaml_suite import dump_yaml_suite, load_yaml_scene, load_yaml_suite, yaml_suite_size
+from envs.types import Scene
+
+__all__ = ["list_suites", "suite_size", "get_scene", "iter_scenes", "load_yaml_suite", "dump_yaml_suite"]
+
+YAML_PREFIX = "yaml:"
+
+# name -> (size or None for unbounded, generator)
+_SUITES: dict[str, tuple[Optional[int], Callable[[int], Scene]]] = {
+    "circle_crossing": (circle_crossing.SIZE, circle_crossing.generate),
+    "geometric": (geometric.SIZE, geometric.generate),
+    "geometric_100": (geometric.SIZE_100, geometric.generate_100),
+    "random_crowd": (random_crowd.SIZE, random_crowd.generate),
+    "training": (None, training.generate),
+}
+
+
+def list_suites() -> list[str]:
+    """Names of the built-in suites (``"yaml:<path>"`` is accepted in addition)."""
+    return sorted(_SUITES)
+
+
+def _lookup(name: str):
+    if not isinstance(name, str):
+        raise ValueError(f"suite name must be a string, got {name!r}")
+    if name not in _SUITES:
+        raise ValueError(f"unknown suite {name!r}; known suites: {list_suites()} (or 'yaml:<path>')")
+    return _SUITES[name]
+
+
+def suite_size(name: str) -> int | None:
+    """Number of scenes of a suite; ``None`` for the unbounded ``training`` stream."""
+    if isinstance(name, str) and name.startswith(YAML_PREFIX):
+        return yaml_suite_size(name[len(YAML_PREFIX):])
+    return _lookup(name)[0]
+
+
+def get_scene(name: str, index: int) -> Scene:
+    """Scene ``index`` of suite ``name``.
+
+    Raises ValueError for an unknown suite (listing the known ones) or an index
+    outside a finite suite (naming the valid range).
+    """
+    if isinstance(name, str) and name.startswith(YAML_PREFIX):
+        path = name[len(YAML_PREFIX):]
+        check_index(name, index, None)
+        return load_yaml_scene(path, int(index))
+    size, generate = _lookup(name)
+    return generate(check_index(name, index, size))
+
+
+def iter_scenes(name: str, start: int = 0, stop: int | None = None) -> Iterator[Scene]:
+    """Scenes ``start .. stop-1`` of a suite (``stop=None``: to the end; endless for ``training``)."""
+    if isinstance(name, str) and name.startswith(YAML_PREFIX):
+        scenes = load_yaml_suite(name[len(YAML_PREFIX):])
+        size = len(scenes)
+        generate = scenes.__getitem__
+    else:
+        size, generate = _lookup(name)
+    check_index(name, start, None)
+    if stop is not None:
+        if isinstance(stop, bool) or not isinstance(stop, int) or stop < start:
+            raise ValueError(f"iter_scenes: stop must be an integer >= start ({start}), got {stop!r}")
+        if size is not None and stop > size:
+            raise ValueError(f"iter_scenes: stop {stop} exceeds the size {size} of suite {name!r}")
+    if size is not None and start > size:
+        raise ValueError(f"iter_scenes: start {start} exceeds the size {size} of suite {name!r}")
+    end = stop if stop is not None else size
+    return _iterate(generate, int(start), end)
+
+
+def _iterate(generate, start: int, end: Optional[int]) -> Iterator[Scene]:
+    i = start
+    while end is None or i < end:
+        yield generate(i)
+        i += 1

@@ -1,0 +1,136 @@
+"""Tests of the SoGuDiff sampling expert (planners/sogudiff/expert.py, facts 3.6)."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from planners.sogudiff import cost as C
+from planners.sogudiff.expert import BUDGETS, ExpertBudget, SamplingExpert, brake_controls, control_pool, get_budget
+
+# a small budget keeps the tests fast; the algorithm is the same
+SMALL = dataclasses.replace(BUDGETS["default"], n_uniform=128, n_ar=256, n_soft=63, n_presort=256, n_seeds=3,
+                            n_iters=3, n_samples=96)
+HEAD_ON = np.array([[3.5, 0.0, -0.8, 0.0]])
+CROWD = np.array([[1.5, 0.4, -0.6, 0.0], [2.2, -0.8, -0.4, 0.3], [1.0, 1.2, 0.2, -0.5], [2.8, 0.1, -1.0, 0.0],
+                  [0.9, -1.0, 0.3, 0.4]])
+
+
+def corridor_map():
+    occ = np.zeros((50, 50))
+    occ[15, :] = 1  # wall at y = -2.0
+    occ[35, :] = 1  # wall at y = +2.0
+    occ[15:35, 40] = 1  # end wall at x = 3.0, with a gap
+    occ[22:28, 40] = 0
+    return occ
+
+
+def check_modes_feasible(res, x0, peds, occ):
+    for m in res.modes:
+        assert m.traj_full.shape == (32, 5) and m.controls.shape == (32, 2)
+        np.testing.assert_allclose(m.traj_full[0], x0)
+        s = C.rollout(x0, m.controls[None])
+        np.testing.assert_allclose(s[0, :-1], m.traj_full[1:], atol=1e-12)
+        np.testing.assert_allclose(s[0, -1], m.final_state, atol=1e-12)
+        assert np.abs(m.controls[:, 0]).max() <= C.A_MAX + 1e-12
+        assert np.abs(m.controls[:, 1]).max() <= C.ALPHA_MAX + 1e-12
+        assert C.hard_feasible(s, peds, occ)[0]
+        assert C.min_ped_distance(s, peds)[0] >= 0.5
+        assert np.isfinite(m.cost)
+
+
+def test_budgets():
+    p = get_budget("paper")
+    assert p.n_pool == 18433 and (p.n_uniform, p.n_ar, p.n_soft) == (4096, 12288, 2048)
+    assert (p.n_presort, p.n_seeds, p.n_iters, p.n_samples) == (4096, 8, 12, 2048)
+    assert p.noise == (0.8, 2.0) and p.decay == 0.92 and p.elite_frac == 0.10 and p.mode_sep == 0.5
+    assert p.n_rollouts == 18433 + 8 * 12 * 2048
+    assert get_budget("default").n_pool < p.n_pool
+
+
+def test_bad_budget_key_raises():
+    with pytest.raises(ValueError, match="allowed"):
+        get_budget("huge")
+    with pytest.raises(ValueError, match="allowed"):
+        SamplingExpert("huge")
+    with pytest.raises(ValueError, match="n_seeds"):
+        ExpertBudget(n_seeds=0)
+
+
+@pytest.mark.parametrize("kw", [dict(style=[0, 1.5, 0, 0]), dict(style=[0, 0]), dict(v0=2.0), dict(w0=np.nan),
+                                dict(goal_ego=[1.0]), dict(peds_ego=np.zeros((2, 3))),
+                                dict(occupancy_ego=np.zeros((10, 10))), dict(rng_seed=-1)])
+def test_bad_inputs_raise(kw):
+    args = dict(v0=0.5, w0=0.0, goal_ego=[3.0, 0.0], peds_ego=HEAD_ON, occupancy_ego=None, style=[0, 0, 0, 0])
+    args.update(kw)
+    with pytest.raises(ValueError):
+        SamplingExpert(SMALL).plan(**args)
+
+
+def test_control_pool_shapes_and_brake():
+    b = SMALL
+    pool = control_pool(b, np.random.default_rng(0), 0.8, 1.0)
+    assert pool.shape == (b.n_pool, 32, 2)
+    assert np.abs(pool[..., 0]).max() <= C.A_MAX and np.abs(pool[..., 1]).max() <= C.ALPHA_MAX
+    soft = pool[b.n_uniform + b.n_ar:b.n_uniform + b.n_ar + b.n_soft]
+    assert np.abs(soft[:, :4]).max() <= 0.2 * C.ALPHA_MAX + 1e-12
+    np.testing.assert_array_equal(pool[-1], brake_controls(0.8, 1.0))
+    s = C.rollout([0, 0, 0, 0.8, 1.0], pool[-1:])
+    assert s[0, -1, 3] == 0.0 and abs(s[0, -1, 4]) < 1e-12  # stopped and not turning
+
+
+def test_expert_respects_hard_constraints_open_and_map():
+    ex = SamplingExpert(SMALL, seed=1)
+    for style in ([0, 0, 0, 0], [1, 1, 1, 1], [-1, -1, -1, -1]):
+        r = ex.plan(0.6, 0.3, [4.0, 0.5], CROWD, None, style, rng_seed=2)
+        assert not r.stopping_optimal
+        check_modes_feasible(r, np.array([0, 0, 0, 0.6, 0.3]), CROWD, None)
+    occ = corridor_map()
+    r = ex.plan(0.6, 0.0, [4.5, 0.0], HEAD_ON + [[0, 0.6, 0, 0]], occ, [0, 1, 0, 0], rng_seed=3)
+    check_modes_feasible(r, np.array([0, 0, 0, 0.6, 0.0]), HEAD_ON + [[0, 0.6, 0, 0]], occ)
+    assert len(r.modes) >= 1 and r.best == 0
+    assert all(r.modes[0].cost <= m.cost <= r.modes[0].cost + SMALL.mode_tol for m in r.modes)
+
+
+def test_infeasible_scene_returns_brake_with_stopping_flag():
+    ang = np.linspace(0, 2 * np.pi, 12, endpoint=False)
+    ring = np.c_[0.8 * np.cos(ang), 0.8 * np.sin(ang), -1.0 * np.cos(ang), -1.0 * np.sin(ang)]  # closing in
+    r = SamplingExpert(SMALL).plan(0.5, 0.5, [3.0, 0.0], ring, None, [0, 0, 0, 0], rng_seed=0)
+    assert r.stopping_optimal and len(r.modes) == 1
+    m = r.modes[0]
+    assert m.is_brake and np.isinf(m.cost)
+    np.testing.assert_array_equal(m.controls, brake_controls(0.5, 0.5))
+
+
+def test_stopping_optimal_when_brake_wins():
+    # at the goal and at rest: any motion increases the distance, so standing still is optimal
+    r = SamplingExpert(SMALL).plan(0.0, 0.0, [0.0, 0.0], None, None, [0, 0, 0, 0], rng_seed=0)
+    assert r.stopping_optimal and r.modes[0].is_brake and np.isfinite(r.modes[0].cost)
+    assert r.modes[0].cost == pytest.approx(1.0)
+
+
+def test_determinism_and_plan_styles_consistency():
+    ex = SamplingExpert(SMALL, seed=7)
+    styles = [[0, 0, 0, 0], [0.5, -1, 0.2, 0]]
+    a = ex.plan(0.6, 0.0, [5.0, 0.0], CROWD, None, styles[1], rng_seed=11)
+    b = SamplingExpert(SMALL, seed=7).plan(0.6, 0.0, [5.0, 0.0], CROWD, None, styles[1], rng_seed=11)
+    c = ex.plan_styles(0.6, 0.0, [5.0, 0.0], CROWD, None, styles, rng_seed=11)[1]
+    for other in (b, c):
+        assert len(a.modes) == len(other.modes)
+        for ma, mb in zip(a.modes, other.modes):
+            np.testing.assert_array_equal(ma.controls, mb.controls)
+            assert ma.cost == mb.cost
+    d = ex.plan(0.6, 0.0, [5.0, 0.0], CROWD, None, styles[1], rng_seed=12)
+    assert not np.array_equal(a.modes[0].controls, d.modes[0].controls)
+
+
+def test_pass_axis_selects_the_side():
+    ex = SamplingExpert("default")
+    ped = np.array([[3.0, 0.0, -0.8, 0.0]])
+    right = ex.plan(0.6, 0.0, [6.0, 0.0], ped, None, [0, 1, 0, 0], rng_seed=0).best_mode
+    left = ex.plan(0.6, 0.0, [6.0, 0.0], ped, None, [0, -1, 0, 0], rng_seed=0).best_mode
+    # right-hand convention: the robot veers to its right (-y), left-hand to +y
+    assert right.final_state[1] < -0.2 and left.final_state[1] > 0.2
+    both = np.stack([right.traj_full[1:], left.traj_full[1:]])
+    side = C.social_terms(both, ped, [0, 1, 0, 0])["side"]
+    assert side[0] < side[1]

@@ -1,0 +1,362 @@
+"""Known-answer tests for bench.metrics on hand-built episode logs (sogudiff-facts section 7)."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from bench import metrics as M
+from envs.types import EpisodeLog, Outcome
+
+DT = 0.25
+
+
+def linear(start, velocity, T, dt=DT):
+    """Positions (T+1, 2) of a point moving at constant velocity from ``start``."""
+    t = np.arange(T + 1)[:, None] * dt
+    return np.asarray(start, float)[None, :] + t * np.asarray(velocity, float)[None, :]
+
+
+def make_log(robot_pos, robot_heading=0.0, robot_speed=0.0, peds=(), outcome=Outcome.SUCCESS,
+             latency=None, dt=DT) -> EpisodeLog:
+    """An EpisodeLog from a robot path (T+1, 2) and pedestrians given as (positions (T+1, 2), velocity (2,) or (T+1, 2)).
+
+    The robot's heading and speed (scalars or (T+1,) arrays) fill robot_states.
+    """
+    robot_pos = np.asarray(robot_pos, float)
+    T = robot_pos.shape[0] - 1
+    heading = np.broadcast_to(np.asarray(robot_heading, float), (T + 1,))
+    speed = np.broadcast_to(np.asarray(robot_speed, float), (T + 1,))
+    states = np.column_stack([robot_pos, heading, speed, np.zeros(T + 1)])
+    n = len(peds)
+    ped_pos = np.zeros((T + 1, n, 2))
+    ped_vel = np.zeros((T + 1, n, 2))
+    for j, (pos, vel) in enumerate(peds):
+        ped_pos[:, j] = pos
+        ped_vel[:, j] = np.broadcast_to(np.asarray(vel, float), (T + 1, 2))
+    actions = np.column_stack([speed[:T], np.zeros(T)])
+    return EpisodeLog(
+        dt=dt, robot_states=states, ped_positions=ped_pos, ped_velocities=ped_vel,
+        ped_radii=np.full(n, 0.25), ped_group_ids=np.full(n, -1), goal=robot_pos[-1].copy(), robot_radius=0.25,
+        actions=actions, applied_actions=actions.copy(), outcome=outcome,
+        planner_latency=np.full(T, 0.01) if latency is None else np.asarray(latency, float))
+
+
+def straight_robot(T=40, speed=1.0, start=(0.0, 0.0)):
+    """Robot moving along +x at ``speed``: (positions, heading, speed)."""
+    return linear(start, (speed, 0.0), T), 0.0, speed
+
+
+def ped(start, velocity, T=40):
+    return linear(start, velocity, T), velocity
+
+
+# --- PSB ------------------------------------------------------------------------------------
+def test_psb_head_on_passed_on_the_right_is_plus_one():
+    pos, th, v = straight_robot()
+    # human walks -x at y = +0.6: the robot keeps it on its own left, i.e. the robot is on the human's left
+    log = make_log(pos, th, v, peds=[ped((8.0, 0.6), (-1.0, 0.0))])
+    assert M.passing_side_bias(log) == 1.0
+
+
+def test_psb_head_on_passed_on_the_left_is_minus_one():
+    pos, th, v = straight_robot()
+    log = make_log(pos, th, v, peds=[ped((8.0, -0.6), (-1.0, 0.0))])
+    assert M.passing_side_bias(log) == -1.0
+
+
+def test_psb_overtaking_counts_with_the_right_hand_convention():
+    pos, th, v = straight_robot()
+    # slower human ahead at y = -0.6 walking +x: the robot overtakes on the human's left -> +1
+    log_left = make_log(pos, th, v, peds=[ped((3.0, -0.6), (0.3, 0.0))])
+    assert M.passing_side_bias(log_left) == 1.0
+    log_right = make_log(pos, th, v, peds=[ped((3.0, 0.6), (0.3, 0.0))])
+    assert M.passing_side_bias(log_right) == -1.0
+
+
+def test_psb_crossing_and_static_humans_are_excluded():
+    pos, th, v = straight_robot()
+    crossing = ped((4.0, -4.0), (0.0, 1.0))
+    standing = ped((5.0, 0.8), (0.0, 0.0))
+    far = ped((8.0, 5.0), (-1.0, 0.0))  # anti-parallel but never within D_soc (closest 5 m)
+    assert math.isnan(M.passing_side_bias(make_log(pos, th, v, peds=[crossing])))
+    assert math.isnan(M.passing_side_bias(make_log(pos, th, v, peds=[standing])))
+    assert math.isnan(M.passing_side_bias(make_log(pos, th, v, peds=[far])))
+    # a qualifying head-on pass among the excluded ones: only it counts
+    mixed = make_log(pos, th, v, peds=[crossing, standing, ped((8.0, 0.6), (-1.0, 0.0))])
+    assert M.passing_side_bias(mixed) == 1.0
+    # two qualifying humans on opposite sides average to 0
+    both = make_log(pos, th, v, peds=[ped((8.0, 0.6), (-1.0, 0.0)), ped((8.0, -1.0), (-1.0, 0.0))])
+    assert M.passing_side_bias(both) == 0.0
+
+
+def test_psb_needs_a_moving_robot():
+    pos = linear((0.0, 0.0), (0.0, 0.0), 40)
+    log = make_log(pos, 0.0, 0.0, peds=[ped((8.0, 0.6), (-1.0, 0.0))])
+    assert math.isnan(M.passing_side_bias(log))
+
+
+# --- TCR ------------------------------------------------------------------------------------
+def test_time_to_contact_known_values():
+    ttc = M.time_to_contact(np.array([[3.0, 0.0], [0.3, 0.0], [3.0, 0.0], [3.0, 1.0], [0.3, 0.0]]),
+                            np.array([[-1.0, 0.0], [-1.0, 0.0], [1.0, 0.0], [-1.0, 0.0], [1.0, 0.0]]))
+    assert ttc[0] == pytest.approx(3.0 - M.HALL_INTIMATE)  # closing head-on
+    assert ttc[1] == 0.0  # already within D_int and closing
+    assert np.isinf(ttc[2])  # receding
+    assert np.isinf(ttc[3])  # closing but misses by 1 m > D_int
+    assert np.isinf(ttc[4])  # within D_int but receding
+    # oblique: |(3, 0.3) + tau (-1, 0)| = D_int -> tau = 3 - sqrt(D^2 - 0.09)
+    oblique = M.time_to_contact(np.array([3.0, 0.3]), np.array([-1.0, 0.0]))
+    assert oblique == pytest.approx(3.0 - math.sqrt(M.HALL_INTIMATE ** 2 - 0.09))
+
+
+def test_tcr_closing_vs_receding():
+    T = 8
+    pos = linear((0.0, 0.0), (0.0, 0.0), T)  # the robot stands still
+    # closing at 1 m/s from x = 3: pre-action distances 3, 2.75, ..., 1.25; TTC < 1.5 s iff d < 1.9572
+    closing = make_log(pos, peds=[ped((3.0, 0.0), (-1.0, 0.0), T)])
+    assert M.ttc_infraction_rate(closing) == pytest.approx(3 / 8)
+    receding = make_log(pos, peds=[ped((1.0, 0.0), (1.0, 0.0), T)])
+    assert M.ttc_infraction_rate(receding) == 0.0
+    # the minimum over all closing humans counts, not the nearest human: a receding near one does not hide it
+    both = make_log(pos, peds=[ped((1.0, 0.0), (1.0, 0.0), T), ped((0.0, 2.0), (0.0, -1.0), T)])
+    assert M.ttc_infraction_rate(both) == pytest.approx(M.ttc_infraction_rate(
+        make_log(pos, peds=[ped((0.0, 2.0), (0.0, -1.0), T)])))
+    assert M.ttc_infraction_rate(both) > 0
+
+
+def test_tcr_uses_the_robot_velocity():
+    T = 8
+    # human stands at x = 3, robot drives at it at 1 m/s: the same relative motion as a closing human
+    pos, th, v = straight_robot(T)
+    log = make_log(pos, th, v, peds=[ped((3.0, 0.0), (0.0, 0.0), T)])
+    assert M.ttc_infraction_rate(log) == pytest.approx(3 / 8)
+
+
+# --- PCR ------------------------------------------------------------------------------------
+def test_pcr_inside_vs_beside_the_corridor():
+    T = 8
+    walker = ped((0.0, 0.0), (1.0, 0.0), T)  # 1 m/s along +x: corridor 1.5 m long, half-width 0.4572 m
+    inside = make_log(linear((1.0, 0.3), (0.0, 0.0), T), peds=[walker])
+    # s_par = 1 - 0.25 t lies in [0, 1.5] for t = 0..4 (of the 8 pre-action states)
+    assert M.path_cutoff_rate(inside) == pytest.approx(5 / 8)
+    beside = make_log(linear((1.0, 0.6), (0.0, 0.0), T), peds=[walker])
+    assert M.path_cutoff_rate(beside) == 0.0
+    behind = make_log(linear((-0.5, 0.0), (0.0, 0.0), T), peds=[walker])
+    assert M.path_cutoff_rate(behind) == 0.0
+    standing = make_log(linear((0.5, 0.0), (0.0, 0.0), T), peds=[ped((0.0, 0.0), (0.0, 0.0), T)])
+    assert M.path_cutoff_rate(standing) == 0.0
+
+
+# --- GSR ------------------------------------------------------------------------------------
+def test_gsr_robot_between_the_pair_vs_beside_it():
+    T = 20
+    pos, th, v = straight_robot(T)
+    between = make_log(pos, th, v, peds=[ped((4.0, 1.0), (-0.5, 0.0), T), ped((4.0, -1.0), (-0.5, 0.0), T)])
+    # u = 0.5 at every step; distance |4 - 0.375 t| < 1.2192 for t = 8..13 -> 6 of 20 steps
+    assert M.group_split_rate(between) == pytest.approx(6 / 20)
+    beside = make_log(pos, th, v, peds=[ped((4.0, 2.0), (-0.5, 0.0), T), ped((4.0, 4.0), (-0.5, 0.0), T)])
+    assert M.group_split_rate(beside) == 0.0
+
+
+def test_gsr_is_nan_without_a_group():
+    T = 20
+    pos, th, v = straight_robot(T)
+    diverging = make_log(pos, th, v, peds=[ped((4.0, 1.0), (-0.5, 0.0), T), ped((4.0, -1.0), (0.5, 0.0), T)])
+    assert math.isnan(M.group_split_rate(diverging))  # ||v_i - v_j|| = 1 > 0.67
+    far = make_log(pos, th, v, peds=[ped((4.0, 3.0), (-0.5, 0.0), T), ped((4.0, -3.0), (-0.5, 0.0), T)])
+    assert math.isnan(M.group_split_rate(far))  # 6 m apart > D_soc
+    assert math.isnan(M.group_split_rate(make_log(pos, th, v, peds=[ped((4.0, 1.0), (-0.5, 0.0), T)])))
+    assert math.isnan(M.group_split_rate(make_log(pos, th, v)))
+
+
+def test_group_pairs_requires_more_than_half_the_steps():
+    T = 4  # 4 pre-action states; together on exactly 2 of them is not > 50 %
+    a = np.zeros((T, 2, 2))
+    a[:, 1, 0] = [1.0, 1.0, 5.0, 5.0]
+    v = np.zeros((T, 2, 2))
+    assert len(M.group_pairs(a, v)) == 0
+    a[2, 1, 0] = 1.0
+    assert M.group_pairs(a, v).tolist() == [[0, 1]]
+
+
+# --- MeanD / PSI / TTG / PL ----------------------------------------------------------------
+def test_mean_d_and_psi_on_a_straight_line():
+    T = 16
+    pos, th, v = straight_robot(T)
+    log = make_log(pos, th, v, peds=[ped((2.0, 1.0), (0.0, 0.0), T), ped((2.0, 3.0), (0.0, 0.0), T)])
+    expected = sum(math.hypot(2.0 - 0.25 * t, 1.0) for t in range(T)) / T  # t = 0..T-1, the final state excluded
+    assert M.mean_min_distance(log) == pytest.approx(expected, rel=1e-12)
+    # d < 1.2192 iff |2 - 0.25 t| < sqrt(1.2192^2 - 1) = 0.6975 -> t = 6..10
+    assert M.personal_space_intrusion(log) == pytest.approx(5 / 16)
+
+
+def test_final_state_is_not_a_social_sample():
+    T = 16
+    pos, th, v = straight_robot(T)
+    human = linear((2.0, 1.0), (0.0, 0.0), T)
+    base = make_log(pos, th, v, peds=[(human, (0.0, 0.0))])
+    moved = human.copy()
+    moved[-1] = pos[-1] + [0.1, 0.0]  # the final state only: right on top of the robot
+    log = make_log(pos, th, v, peds=[(moved, (0.0, 0.0))])
+    for f in (M.mean_min_distance, M.personal_space_intrusion, M.ttc_infraction_rate, M.path_cutoff_rate):
+        assert f(log) == f(base)
+
+
+def test_ttg_and_pl_only_over_successes():
+    T = 20
+    pos, th, v = straight_robot(T)
+    ok = make_log(pos, th, v)
+    assert M.time_to_goal(ok) == pytest.approx(5.0)
+    assert M.path_length(ok) == pytest.approx(5.0)
+    zigzag = pos.copy()
+    zigzag[1::2, 1] = 0.1
+    assert M.path_length(make_log(zigzag, th, v)) == pytest.approx(20 * math.hypot(0.25, 0.1))
+    for outcome in (Outcome.TIMEOUT, Outcome.COLLISION, Outcome.COLLISION_MAP, Outcome.ERROR):
+        log = make_log(pos, th, v, outcome=outcome)
+        assert math.isnan(M.time_to_goal(log)) and math.isnan(M.path_length(log))
+
+
+def test_no_pedestrians():
+    pos, th, v = straight_robot(10)
+    m = M.episode_metrics(make_log(pos, th, v))
+    assert math.isnan(m["mean_d"]) and math.isnan(m["psb"]) and math.isnan(m["gsr"])
+    assert m["psi"] == 0.0 and m["tcr"] == 0.0 and m["pcr"] == 0.0
+
+
+def test_outcome_flags_and_episode_metrics_keys():
+    pos, th, v = straight_robot(10)
+    flags = M.outcome_flags(make_log(pos, th, v, outcome=Outcome.COLLISION_MAP))
+    assert flags == dict(success=False, timeout=False, collision=True, collision_agent=False,
+                         collision_map=True, error=False)
+    flags = M.outcome_flags(make_log(pos, th, v, outcome=Outcome.COLLISION))
+    assert flags["collision"] and flags["collision_agent"] and not flags["collision_map"]
+    m = M.episode_metrics(make_log(pos, th, v, outcome=Outcome.TIMEOUT, peds=[ped((3.0, 1.0), (0, 0), 10)]))
+    assert list(m) == M.METRIC_COLUMNS
+    assert m["timeout"] == 1.0 and m["success"] == 0.0 and m["num_steps"] == 10.0
+    assert all(isinstance(x, float) for x in m.values())
+
+
+def test_planner_latency_ms():
+    pos, th, v = straight_robot(5)
+    log = make_log(pos, th, v, latency=[0.001, 0.002, 0.003, 0.004, np.nan])
+    med, p95 = M.planner_latency(log)
+    assert med == pytest.approx(2.5)
+    assert p95 == pytest.approx(np.percentile([1.0, 2.0, 3.0, 4.0], 95))
+
+
+def test_bad_logs_raise_naming_the_field():
+    pos, th, v = straight_robot(10)
+    with pytest.raises(ValueError, match="running"):
+        M.episode_metrics(make_log(pos, th, v, outcome=Outcome.RUNNING))
+    log = make_log(pos, th, v)
+    log.robot_states = log.robot_states[:-1]
+    with pytest.raises(ValueError, match="robot_states"):
+        M.mean_min_distance(log)
+    log = make_log(pos, th, v, peds=[ped((3.0, 1.0), (0, 0), 10)])
+    log.ped_velocities = log.ped_velocities[:, :, :1]
+    with pytest.raises(ValueError, match="ped_velocities"):
+        M.path_cutoff_rate(log)
+
+
+def test_zero_step_log_has_nan_social_metrics():
+    log = make_log(np.zeros((1, 2)), peds=[(np.array([[2.0, 0.0]]), (0.0, 0.0))], outcome=Outcome.ERROR,
+                   latency=[])
+    m = M.episode_metrics(log)
+    assert m["error"] == 1.0 and m["num_steps"] == 0.0
+    for k in ("mean_d", "psi", "psb", "tcr", "pcr", "gsr", "latency_median_ms"):
+        assert math.isnan(m[k]), k
+
+
+# --- aggregate -------------------------------------------------------------------------------
+def rows(n, **over):
+    """n episode rows with every METRIC_COLUMN (a plain success), overridden by ``over`` (scalars or lists)."""
+    base = {c: 0.0 for c in M.METRIC_COLUMNS}
+    base.update(success=1.0, ttg=10.0, pl=10.0, mean_d=2.0, psb=np.nan, gsr=np.nan, num_steps=40.0,
+                latency_median_ms=5.0, latency_p95_ms=8.0)
+    df = pd.DataFrame({c: [base[c]] * n for c in base})
+    df.insert(0, "index", np.arange(n))
+    df.insert(0, "suite", "s")
+    for k, val in over.items():
+        df[k] = val
+    return df
+
+
+def test_aggregate_sr_of_three_in_four_and_errors():
+    df = rows(5, planner_label="a", success=[1, 1, 1, 0, 0], timeout=[0, 0, 0, 1, 0], error=[0, 0, 0, 0, 1],
+              ttg=[10.0, 12.0, 14.0, 99.0, np.nan])
+    out = M.aggregate(df, ["planner_label"], n_boot=500)
+    r = out.iloc[0]
+    assert r["sr"] == 75.0 and r["tr"] == 25.0 and r["cr"] == 0.0
+    assert r["ttg"] == pytest.approx(12.0)  # the timeout's 99 s is not a time to goal
+    assert r["n_episodes"] == 5 and r["n_errors"] == 1 and r["n_scenes"] == 4
+    assert r["sr_lo"] <= r["sr"] <= r["sr_hi"]
+
+
+def test_aggregate_ci_contains_the_mean_and_is_deterministic():
+    rng = np.random.default_rng(3)
+    n = 300
+    df = rows(n, planner_label=rng.choice(["a", "b"], n), success=(rng.random(n) < 0.8).astype(float),
+              ttg=rng.uniform(8.0, 20.0, n), mean_d=rng.uniform(0.5, 3.0, n), psi=rng.uniform(0, 0.3, n),
+              psb=np.where(rng.random(n) < 0.5, rng.choice([-1.0, 1.0], n), np.nan),
+              gsr=np.where(rng.random(n) < 0.2, rng.uniform(0, 1, n), np.nan))
+    df["collision"] = 1.0 - df["success"]
+    out = M.aggregate(df, ["planner_label"], n_boot=2000, seed=7)
+    for m in ("sr", "cr", "ttg", "mean_d", "psi", "psb", "gsr"):
+        assert (out[f"{m}_lo"] <= out[m]).all() and (out[m] <= out[f"{m}_hi"]).all(), m
+        assert (out[f"{m}_lo"] < out[f"{m}_hi"]).all(), m
+    sub = df[df.planner_label == "a"]
+    assert out.iloc[0]["psb"] == pytest.approx(np.nanmean(sub["psb"]))
+    assert out.iloc[0]["n_nonzero_psb"] == int((sub["psb"].abs() > 0).sum())
+    again = M.aggregate(df, ["planner_label"], n_boot=2000, seed=7)
+    pd.testing.assert_frame_equal(out, again)
+    other = M.aggregate(df, ["planner_label"], n_boot=2000, seed=8)
+    assert not np.allclose(other["sr_lo"], out["sr_lo"]) or not np.allclose(other["mean_d_hi"], out["mean_d_hi"])
+    # a group's CI does not depend on the other groups present
+    only_a = M.aggregate(df[df.planner_label == "a"], ["planner_label"], n_boot=2000, seed=7)
+    pd.testing.assert_frame_equal(only_a, out.iloc[[0]].reset_index(drop=True))
+
+
+def test_aggregate_ci_width_matches_the_binomial():
+    n = 400
+    df = rows(n, planner_label="a", success=np.tile([1.0, 0.0], n // 2))
+    r = M.aggregate(df, ["planner_label"], n_boot=10000, seed=0).iloc[0]
+    half = 1.96 * math.sqrt(0.25 / n) * 100  # 4.9 points
+    assert r["sr"] == 50.0
+    assert r["sr_hi"] - r["sr"] == pytest.approx(half, abs=0.8)
+    assert r["sr"] - r["sr_lo"] == pytest.approx(half, abs=0.8)
+
+
+def test_aggregate_resamples_scenes_not_rows():
+    # two seeds per scene, both with identical outcomes: the CI must be that of 50 scenes, not of 100 rows
+    n = 50
+    one = rows(n, planner_label="a", success=np.tile([1.0, 0.0], n // 2))
+    two = pd.concat([one, one.assign(seed=1)], ignore_index=True)
+    r1 = M.aggregate(one, ["planner_label"], n_boot=10000).iloc[0]
+    r2 = M.aggregate(two, ["planner_label"], n_boot=10000).iloc[0]
+    assert r2["n_scenes"] == 50 and r2["n_episodes"] == 100
+    assert r2["sr_hi"] - r2["sr_lo"] == pytest.approx(r1["sr_hi"] - r1["sr_lo"], abs=1.5)
+
+
+def test_aggregate_keeps_nan_keys_and_validates():
+    df = rows(4, planner_label=["a", "a", "b", "b"], style_prox=[np.nan, np.nan, 1.0, 1.0])
+    out = M.aggregate(df, ["planner_label", "style_prox"], n_boot=100)
+    assert len(out) == 2 and out["style_prox"].isna().sum() == 1
+    with pytest.raises(ValueError, match="nope"):
+        M.aggregate(df, ["nope"])
+    with pytest.raises(ValueError, match="psb"):
+        M.aggregate(df.drop(columns=["psb"]), ["planner_label"])
+    all_errors = M.aggregate(rows(2, planner_label="a", error=1.0), ["planner_label"], n_boot=50).iloc[0]
+    assert all_errors["n_errors"] == 2 and math.isnan(all_errors["sr"])
+
+
+def test_aggregate_is_fast():
+    rng = np.random.default_rng(0)
+    df = rows(500, planner_label="a", success=(rng.random(500) < 0.9).astype(float), mean_d=rng.random(500))
+    start = time.perf_counter()
+    M.aggregate(df, ["planner_label"], n_boot=10000)
+    assert time.perf_counter() - start < 5.0
