@@ -653,24 +653,40 @@ def min_ped_distance(states, peds, dt: float = DT) -> np.ndarray:
 # --------------------------------------------------------------------------------------
 # smoothness
 # --------------------------------------------------------------------------------------
+@njit(cache=True, fastmath=True)
+def _smoothness_kernel(states, v0, w0, dt, out):
+    B, H = states.shape[0], states.shape[1]
+    inv = 1.0 / (dt * dt)
+    n = H - 1
+    for b in range(B):
+        vp2, vp1 = v0, states[b, 0, 3]
+        wp2, wp1 = w0, states[b, 0, 4]
+        sj = 0.0
+        sa = 0.0
+        for t in range(1, H):
+            v = states[b, t, 3]
+            w = states[b, t, 4]
+            sj += min(abs(v - 2.0 * vp1 + vp2) * inv / JERK_MAX, 1.0)
+            sa += min(abs(w - 2.0 * wp1 + wp2) * inv / AJERK_MAX, 1.0)
+            vp2, vp1 = vp1, v
+            wp2, wp1 = wp1, w
+        out[b] = 0.5 * sj / n + 0.5 * sa / n if n > 0 else 0.0
+
+
 def smoothness(states, x0, dt: float = DT) -> np.ndarray:
     """g_smooth (facts 3.4), plan steps only, from the rollout states.
 
     With x0 prepended, a_t = (v_t - v_{t-1}) / dt and alpha_t = (w_t - w_{t-1}) / dt;
-    jerk = (a_t - a_{t-1}) / dt and angular jerk likewise.
+    jerk = (a_t - a_{t-1}) / dt and angular jerk likewise (H - 1 values each).
     ``g_smooth = 0.5 mean clip(|jerk| / 60, 0, 1) + 0.5 mean clip(|angular jerk| / 125.7, 0, 1)``
     (60 = 2 A_MAX / dt, 125.7 = 2 ALPHA_MAX / dt).
     """
     states = _check_states(states)
     x0 = _check_x0(x0)
-    B = states.shape[0]
-    v = np.concatenate([np.full((B, 1), x0[3]), states[:, :, 3]], axis=1)
-    w = np.concatenate([np.full((B, 1), x0[4]), states[:, :, 4]], axis=1)
-    jerk = np.diff(v, n=2, axis=1) / (dt * dt)
-    ajerk = np.diff(w, n=2, axis=1) / (dt * dt)
-    if jerk.shape[1] == 0:
-        return np.zeros(B)
-    return 0.5 * np.clip(np.abs(jerk) / JERK_MAX, 0, 1).mean(1) + 0.5 * np.clip(np.abs(ajerk) / AJERK_MAX, 0, 1).mean(1)
+    out = np.zeros(states.shape[0])
+    if states.shape[1] >= 2:
+        _smoothness_kernel(states, float(x0[3]), float(x0[4]), float(dt), out)
+    return out
 
 
 # --------------------------------------------------------------------------------------

@@ -221,7 +221,7 @@ def _smooth(rng: np.random.Generator, n: int, budget: ExpertBudget, horizon: int
     x = (x - x.mean(axis=1, keepdims=True)) / np.maximum(x.std(axis=1, keepdims=True), 1e-9)
     scale = rng.uniform(budget.ar_scale[0], budget.ar_scale[1], (n, 1, 2)) * _U_MAX
     offset = rng.uniform(-budget.ar_offset, budget.ar_offset, (n, 1, 2)) * _U_MAX
-    return np.clip(x * scale + offset, -_U_MAX, _U_MAX)
+    return _clip_controls(x * scale + offset)
 
 
 def control_pool(budget: ExpertBudget, rng: np.random.Generator, v0: float, w0: float,
@@ -232,6 +232,13 @@ def control_pool(budget: ExpertBudget, rng: np.random.Generator, v0: float, w0: 
     soft = _smooth(rng, budget.n_soft, budget, horizon)
     soft[:, :budget.soft_steps] *= budget.soft_scale
     return np.concatenate([uni, ar, soft, brake_controls(v0, w0, horizon)[None]], axis=0)
+
+
+def _clip_controls(u: np.ndarray) -> np.ndarray:
+    """Clip controls [..., 2] in place to |a| <= A_MAX, |alpha| <= ALPHA_MAX."""
+    np.clip(u[..., 0], -C.A_MAX, C.A_MAX, out=u[..., 0])
+    np.clip(u[..., 1], -C.ALPHA_MAX, C.ALPHA_MAX, out=u[..., 1])
+    return u
 
 
 def _features(states: np.ndarray) -> np.ndarray:
@@ -425,7 +432,8 @@ class SamplingExpert:
         for _ in range(b.n_iters):
             eps = rng.standard_normal((S, N, H, 2)) * sigma
             eps[:, 0] = 0.0
-            U = np.clip(mean[:, None] + eps, -_U_MAX, _U_MAX)
+            U = mean[:, None] + eps
+            _clip_controls(U)
             c = evaluate(C.rollout(x0, U.reshape(S * N, H, 2))).total.reshape(S, N)
             for s in range(S):
                 cs = c[s]

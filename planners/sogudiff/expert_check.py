@@ -21,8 +21,11 @@ velocity):
   over those pedestrians; scenes without one are skipped;
 * ``yield``: minimum time to contact (R_c = 0.5 m) over the plan steps and pedestrians,
   capped at 5 s [s];
-* ``group``: minimum distance from the robot to a group segment (pairs with
-  sep0 < 3.66 m and |dv| <= 0.67 m/s) over the window [m]; scenes without a pair skipped.
+* ``group``: split rate - the fraction of window steps at which the robot is between the
+  members of a group pair (pairs with sep0 < 3.66 m and |dv| <= 0.67 m/s): its unclipped
+  projection u onto the segment p_i -> p_j lies in [0, 1] and its distance to the segment
+  is < 1.22 m (the GSR test of facts 7.2, open loop); scenes without a pair are skipped.
+  Deference (s_group = +1) lowers it, so its effect is negative.
 
 The effect of an axis is ``mean over scenes of metric(s_axis = +1) - metric(s_axis = -1)``
 (other axes 0).  The check passes when, for every axis, the default budget's effect
@@ -159,13 +162,14 @@ def style_metrics(mode, peds: np.ndarray) -> dict:
     out["yield"] = float(min(np.min(tau), TTC_CAP))
     pairs = C.group_pairs(peds)
     if len(pairs):
-        best = math.inf
+        split = np.zeros(xy.shape[0], dtype=bool)
         for i, j in pairs:
             a, e = pj[:, i], pj[:, j] - pj[:, i]
             q = xy - a
-            u = np.clip((q * e).sum(1) / np.maximum((e * e).sum(1), 1e-12), 0, 1)
-            best = min(best, float(np.linalg.norm(q - u[:, None] * e, axis=1).min()))
-        out["group"] = best
+            u = (q * e).sum(1) / np.maximum((e * e).sum(1), 1e-12)
+            d_seg = np.linalg.norm(q - np.clip(u, 0, 1)[:, None] * e, axis=1)
+            split |= (u >= 0) & (u <= 1) & (d_seg < C.D_PER)
+        out["group"] = float(split.mean())
     return out
 
 
@@ -204,24 +208,48 @@ def effect(metrics: dict, axis: str) -> tuple[float, int]:
     return float(np.mean(hi[ok] - lo[ok])), int(ok.sum())
 
 
-def check(n_scenes: int, out_dir, seed: int = 0) -> bool:
+def _cache_key(scenes, seed) -> str:
+    return f"{seed}:" + ",".join(sc["name"] for sc in scenes)
+
+
+def check(n_scenes: int, out_dir, seed: int = 0, paper_cache=None, budget: str = "default") -> bool:
+    """Run both budgets on the sample and print the style-effect table; True when every axis passes.
+
+    ``paper_cache`` (a JSON file) stores the paper-budget metrics of this exact sample and
+    seed and reuses them on the next call (the paper budget takes minutes).
+    """
     scenes, source = sample_scenes(n_scenes)
     print(f"scenes: {len(scenes)} from {source}; styles: s_axis = -1 / +1 per axis; seed {seed}")
     warm = warmup()
     print(f"numba warm-up (compile or cache load): {warm:.2f} s")
     rows = []
     results = {}
-    for budget in ("paper", "default"):
+    key = _cache_key(scenes, seed)
+    cached = None
+    if paper_cache is not None and Path(paper_cache).exists():
+        blob = json.loads(Path(paper_cache).read_text())
+        if blob.get("key") == key:
+            cached = ({a: {float(k): v for k, v in d.items()} for a, d in blob["metrics"].items()}, blob["times"])
+    for name in ("paper", budget):
+        if name == "paper" and cached is not None:
+            results["paper"] = cached
+            print(f"paper: reused {paper_cache}, median {np.median(cached[1]) * 1e3:.1f} ms per (scene, style)")
+            continue
         t = time.perf_counter()
-        metrics, times = run_budget(budget, scenes, seed)
-        results[budget] = (metrics, times)
-        print(f"{budget}: {time.perf_counter() - t:.1f} s total, median {np.median(times) * 1e3:.1f} ms per "
-              f"(scene, style)")
+        metrics, times = run_budget(name, scenes, seed)
+        results[name] = (metrics, times)
+        print(f"{name}: {time.perf_counter() - t:.1f} s total, median {np.median(times) * 1e3:.1f} ms per "
+              f"(scene, style; pool shared over the 8 styles)")
+        if name == "paper" and paper_cache is not None:
+            Path(paper_cache).parent.mkdir(parents=True, exist_ok=True)
+            Path(paper_cache).write_text(json.dumps({"key": key, "metrics": metrics, "times": times}))
+    if budget != "default":
+        results["default"] = results[budget]
     ok_all = True
     lines = ["| axis | metric | n | paper: s=-1 | paper: s=+1 | paper effect | default: s=-1 | default: s=+1 | "
              "default effect | ratio | ok |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     names = {"prox": "mean min clearance [m]", "pass": "passing side sign", "yield": "min TTC [s] (cap 5)",
-             "group": "min dist. to group segment [m]"}
+             "group": "group split rate"}
     for axis in STYLE_AXES:
         mp, md = results["paper"][0], results["default"][0]
         ep, n = effect(mp, axis)
@@ -289,6 +317,8 @@ def main(argv=None) -> int:
     pc.add_argument("--n-scenes", type=int, default=20)
     pc.add_argument("--out", default=None, help="directory for expert_check.md / .json (optional)")
     pc.add_argument("--seed", type=int, default=0)
+    pc.add_argument("--paper-cache", default=None, help="JSON file to store / reuse the paper-budget metrics")
+    pc.add_argument("--budget", default="default", help="the budget compared with 'paper'")
     pt = sub.add_parser("timing", help="per-(scene, style) plan time")
     pt.add_argument("--n-scenes", type=int, default=50)
     pt.add_argument("--budget", default="default")
@@ -297,7 +327,7 @@ def main(argv=None) -> int:
     if a.n_scenes < 1:
         raise ValueError(f"--n-scenes = {a.n_scenes}; must be >= 1")
     if a.cmd == "check":
-        return 0 if check(a.n_scenes, a.out, a.seed) else 1
+        return 0 if check(a.n_scenes, a.out, a.seed, a.paper_cache, a.budget) else 1
     timing(a.n_scenes, a.budget, a.seed)
     return 0
 

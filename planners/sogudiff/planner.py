@@ -1,0 +1,236 @@
+"""SoGuDiffPlanner: guided diffusion sampling -> candidate selection -> feasibility projection.
+
+One control step (paper Sec. IV-B/IV-C, sogudiff-facts 5-6), per episode:
+
+1. robot-centric conditioning from the observation (start token = the carried-over
+   (v0, omega0), ego-frame goal, the 10 nearest pedestrians with a mask, the local
+   map crop);
+2. ``num_samples`` candidates from the guided DDIM sampler
+   (:class:`planners.sogudiff.runtime.GuidedSampler`; per-axis CFG of eq. (2) or
+   joint CFG, all conditioning variants in one batched forward per denoising step);
+3. the selector of facts 5.3 (:func:`planners.sogudiff.selector.select`);
+4. the feasibility projection of eq. (3)
+   (:class:`planners.sogudiff.projection.FeasibilityProjection`); if it is
+   rejected, or anything upstream fails (NaN in the model output, empty candidate
+   set, a solver exception), a controlled stop for that step, counted in the
+   episode log - never an exception out of ``act``;
+5. the (v, omega) of the projected state at t = 0.25 s within the robot's limits.
+
+``act_batch`` samples the candidates of all episodes in one model call.  The
+style vector, per-axis weights, guidance mode, N and DDIM steps can change during
+an episode (:meth:`set_style`, :meth:`configure`).  Per-stage latencies are
+reported through :meth:`step_info`; the plan and every candidate of the last step
+are kept for plots (:meth:`last_plan`, :meth:`last_candidates`).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Optional, Sequence
+
+import numpy as np
+
+from envs.types import Observation
+from planners.base import Planner, PlannerMetadata, SceneInfo, validate_style
+
+DEFAULT_CHECKPOINT = Path(__file__).resolve().parent / "checkpoints" / "sogudiff_default.pt"
+GUIDANCE_MODES = ("per_axis", "joint")
+
+
+@dataclass
+class _EpisodeState:
+    seed: int
+    step: int = 0
+    plan_world: Optional[np.ndarray] = None
+    candidates_world: Optional[np.ndarray] = None
+    info: dict = field(default_factory=dict)
+
+
+def _to_world(obs: Observation, xy_ego: np.ndarray) -> np.ndarray:
+    c, s = math.cos(obs.heading), math.sin(obs.heading)
+    return obs.position + np.asarray(xy_ego) @ np.array([[c, s], [-s, c]])
+
+
+class SoGuDiffPlanner(Planner):
+    """The SoGuDiff planner; see the module docstring."""
+
+    metadata = PlannerMetadata(name="sogudiff", kinematics="unicycle", stochastic=True)
+    supports_batch = True
+
+    def __init__(self, checkpoint: Optional[str] = None, style=(0.0, 0.0, 0.0, 0.0), style_weight=5.0,
+                 scene_weight: float = 1.0, guidance_mode: str = "per_axis", normalize_weights: bool = True,
+                 num_samples: int = 5, ddim_steps: int = 20, use_projection: bool = True, threads: int = 2,
+                 backend: str = "auto", seed: int = 0, projection: Optional[dict] = None):
+        from planners.sogudiff.projection import FeasibilityProjection, ProjectionConfig
+        from planners.sogudiff.runtime import GuidedSampler
+
+        self.style = validate_style(style, name="style")
+        self._check_guidance(style_weight, scene_weight, guidance_mode, num_samples, ddim_steps)
+        path = Path(checkpoint) if checkpoint else DEFAULT_CHECKPOINT
+        if not path.exists():
+            raise FileNotFoundError(
+                f"SoGuDiff checkpoint not found: {path}. Train one with `python -m planners.sogudiff.train` "
+                f"or pass planner.checkpoint=<path>.")
+        self.checkpoint = path
+        self.use_projection = bool(use_projection)
+        self.base_seed = int(seed)
+        self._sampler_kwargs = dict(num_samples=int(num_samples), ddim_steps=int(ddim_steps), mode=guidance_mode,
+                                    style_weight=style_weight, scene_weight=float(scene_weight),
+                                    normalize_weights=bool(normalize_weights), threads=int(threads),
+                                    backend=backend)
+        self.sampler = GuidedSampler(str(path), **self._sampler_kwargs)
+        self.projection = FeasibilityProjection(ProjectionConfig(**(projection or {})))
+        self._episodes: dict[Any, _EpisodeState] = {}
+        self._last_id: Any = None
+        self._info: dict = {}
+
+    # -- configuration ------------------------------------------------------------------------
+    @staticmethod
+    def _check_guidance(style_weight, scene_weight, mode, num_samples, ddim_steps) -> None:
+        weights = np.atleast_1d(np.asarray(style_weight, dtype=float))
+        if weights.shape not in ((1,), (4,)) or not np.all(np.isfinite(weights)) or np.any(weights < 0):
+            raise ValueError(f"style_weight = {style_weight!r}: one or four finite values >= 0 expected")
+        if not (math.isfinite(float(scene_weight)) and float(scene_weight) >= 0):
+            raise ValueError(f"scene_weight = {scene_weight!r}: must be finite and >= 0")
+        if mode not in GUIDANCE_MODES:
+            raise ValueError(f"guidance_mode = {mode!r}; allowed: {list(GUIDANCE_MODES)}")
+        if int(num_samples) < 1:
+            raise ValueError(f"num_samples = {num_samples!r}; must be >= 1")
+        if not 1 <= int(ddim_steps) <= 100:
+            raise ValueError(f"ddim_steps = {ddim_steps!r}; allowed range [1, 100]")
+
+    def set_style(self, style) -> None:
+        """Change the style vector (four values in [-1, 1]); takes effect at the next step."""
+        self.style = validate_style(style, name="style")
+
+    def configure(self, **changes) -> None:
+        """Change guidance settings during an episode: style_weight, scene_weight, guidance_mode (as ``mode``),
+        normalize_weights, num_samples, ddim_steps."""
+        kw = dict(self._sampler_kwargs)
+        if "guidance_mode" in changes:
+            changes["mode"] = changes.pop("guidance_mode")
+        unknown = set(changes) - set(kw)
+        if unknown:
+            raise ValueError(f"configure: unknown key(s) {sorted(unknown)}; allowed {sorted(kw)}")
+        kw.update(changes)
+        self._check_guidance(kw["style_weight"], kw["scene_weight"], kw["mode"], kw["num_samples"],
+                             kw["ddim_steps"])
+        from planners.sogudiff.runtime import GuidedSampler
+
+        self.sampler = GuidedSampler(str(self.checkpoint), **kw)
+        self._sampler_kwargs = kw
+
+    # -- episodes -----------------------------------------------------------------------------
+    def reset(self, scene_info: SceneInfo) -> None:
+        self.reset_batch([scene_info])
+        self._last_id = scene_info.episode_id
+
+    def reset_batch(self, scene_infos: Sequence[SceneInfo]) -> None:
+        self._episodes = {si.episode_id: _EpisodeState(seed=int(si.seed)) for si in scene_infos}
+        self._limits = scene_infos[0].limits
+        self._dt = scene_infos[0].dt
+
+    def act(self, obs: Observation) -> tuple[float, float]:
+        return self.act_batch([obs], [self._last_id])[0]
+
+    def act_batch(self, observations: Sequence[Observation], episode_ids: Sequence[Any]) -> list[tuple[float, float]]:
+        from planners.sogudiff.projection import controlled_stop, extract_action, nearest_static_cells
+        from planners.sogudiff.selector import select
+
+        B = len(observations)
+        t0 = time.perf_counter()
+        cond = {
+            "start": np.array([[o.robot[3], o.robot[4]] for o in observations], dtype=np.float32),
+            "goal": np.array([o.ego_goal() for o in observations], dtype=np.float32),
+            "obstacles": np.array([o.ego_pedestrians() for o in observations], dtype=np.float32),
+            "obstacle_mask": np.array([o.pedestrian_mask for o in observations], dtype=bool),
+            "map": np.array([o.local_map for o in observations], dtype=np.float32),
+            "has_map": np.array([o.has_map for o in observations], dtype=bool),
+        }
+        style = np.repeat(self.style[None, :].astype(np.float32), B, axis=0)
+        states = [self._episodes.setdefault(eid, _EpisodeState(seed=self.base_seed)) for eid in episode_ids]
+        seed = int((self.base_seed * 7919 + sum(st.seed * 31 + st.step for st in states)) % (2**31 - 1))
+        sample_error = ""
+        try:
+            candidates = np.asarray(self.sampler.sample(cond, style, seed=seed), dtype=np.float64)  # [B,N,32,2]
+        except Exception as exc:  # never raise out of act: controlled stop below
+            candidates, sample_error = None, f"{type(exc).__name__}: {exc}"
+        t_sample = (time.perf_counter() - t0) / B
+
+        actions = []
+        for b, (obs, st) in enumerate(zip(observations, states)):
+            v_prev, w_prev = float(obs.robot[3]), float(obs.robot[4])
+            info = {"sample_ms": 1e3 * t_sample, "select_ms": 0.0, "project_ms": 0.0, "stopped": 0.0,
+                    "projection_rejected": 0.0, "model_fault": 0.0}
+            action = None
+            try:
+                if candidates is None:
+                    raise RuntimeError(sample_error or "sampler failed")
+                cand = candidates[b]
+                finite = np.all(np.isfinite(cand.reshape(cand.shape[0], -1)), axis=1)
+                if not finite.any():
+                    info["model_fault"] = 1.0
+                    raise RuntimeError("no finite candidate (NaN in the model output)")
+                cand = cand[finite]
+                peds = obs.ego_pedestrians()[obs.pedestrian_mask]
+                cells = nearest_static_cells(obs.local_map) if obs.has_map else np.zeros((0, 2))
+                t1 = time.perf_counter()
+                idx, _, _ = select(cand, obs.ego_goal(), peds, cells)
+                info["select_ms"] = 1e3 * (time.perf_counter() - t1)
+                ref = cand[idx]
+                st.candidates_world = np.stack([_to_world(obs, c) for c in cand])
+                if self.use_projection:
+                    t2 = time.perf_counter()
+                    res = self.projection.solve(ref, v_prev, w_prev, peds, cells)
+                    info["project_ms"] = 1e3 * (time.perf_counter() - t2)
+                    if res.accepted:
+                        action = extract_action(res, v_prev, w_prev)
+                        st.plan_world = _to_world(obs, res.states[:, :2])
+                    else:
+                        info["projection_rejected"] = 1.0
+                else:
+                    action = extract_action(self._reference_states(ref, v_prev, w_prev), v_prev, w_prev)
+                    st.plan_world = _to_world(obs, ref)
+            except Exception as exc:
+                info["fault"] = f"{type(exc).__name__}: {exc}"
+                action = None
+            if action is None or not all(math.isfinite(a) for a in action):
+                action = controlled_stop(v_prev, w_prev)
+                info["stopped"] = 1.0
+            st.step += 1
+            st.info = info
+            actions.append((float(action[0]), float(action[1])))
+        self._info = {k: v for k, v in states[-1].info.items() if isinstance(v, float)} if states else {}
+        if states:
+            self._last_id = episode_ids[-1]
+        return actions
+
+    @staticmethod
+    def _reference_states(ref: np.ndarray, v0: float, w0: float) -> np.ndarray:
+        """Finite-difference unicycle states [32, 5] of a raw candidate (the "no projection" ablation)."""
+        ref = np.array(ref, dtype=np.float64)
+        ref[0] = 0.0
+        d = np.diff(ref, axis=0)
+        theta = np.concatenate([[0.0], np.unwrap(np.arctan2(d[:, 1], d[:, 0]))])
+        v = np.concatenate([[v0], np.linalg.norm(d, axis=1) / 0.05])
+        omega = np.concatenate([[w0], np.diff(theta) / 0.05])
+        return np.column_stack([ref, theta, np.clip(v, 0.0, 1.0), np.clip(omega, -math.pi, math.pi)])
+
+    # -- diagnostics ------------------------------------------------------------------------------
+    def step_info(self) -> dict:
+        return dict(self._info)
+
+    def step_info_for(self, episode_id) -> dict:
+        st = self._episodes.get(episode_id)
+        return {} if st is None else {k: v for k, v in st.info.items() if isinstance(v, float)}
+
+    def last_plan(self) -> Optional[np.ndarray]:
+        st = self._episodes.get(self._last_id)
+        return None if st is None else st.plan_world
+
+    def last_candidates(self) -> Optional[np.ndarray]:
+        st = self._episodes.get(self._last_id)
+        return None if st is None else st.candidates_world

@@ -1,0 +1,53 @@
+import json
+
+import numpy as np
+import pytest
+from omegaconf import OmegaConf
+
+from planners.sogudiff.demos import ARMS, draw_styles, generate_shard
+from planners.sogudiff.demos_card import build_manifest, card
+
+
+def demo_cfg(out_dir, **kw):
+    base = dict(out_dir=str(out_dir), arm="single_axis", shard=0, scenes_per_shard=2, first_scene=0,
+                styles_per_scene=3, corner_prob=0.2, budget="default", seed=0, progress=False)
+    base.update(kw)
+    return OmegaConf.create(base)
+
+
+def test_style_draws_follow_the_arms():
+    rng = np.random.default_rng(0)
+    single = draw_styles(rng, "single_axis", 200)
+    assert single[0][1] == ARMS["neutral"] and not single[0][0].any()
+    assert all(np.count_nonzero(s) == 1 and a == ARMS["axis"] for s, a in single[1:])
+    joint = draw_styles(rng, "joint", 400)
+    corners = [s for s, a in joint if a == ARMS["corner"]]
+    assert corners and all(np.all(np.abs(c) == 1) for c in corners)
+    assert all(np.all(np.abs(s) <= 1) for s, _ in joint)
+    with pytest.raises(ValueError, match="arm"):
+        draw_styles(rng, "both", 3)
+
+
+def test_shard_is_deterministic_resumable_and_pinned(tmp_path):
+    p1 = generate_shard(demo_cfg(tmp_path / "a"))
+    p2 = generate_shard(demo_cfg(tmp_path / "b"))
+    with np.load(p1) as a, np.load(p2) as b:
+        assert set(a.files) == set(b.files)
+        for k in a.files:
+            assert np.array_equal(a[k], b[k]), k
+        K = a["traj_xy"].shape[0]
+        assert a["traj_xy"].shape == (K, 32, 2) and a["obstacles"].shape == (K, 10, 4)
+        assert a["maps"].shape[1:] == (50, 50) and a["scene_map_index"].max() < a["maps"].shape[0]
+        assert np.allclose(a["traj_xy"][:, 0], 0.0, atol=1e-6)
+        singles = a["style"][a["arm"] == ARMS["axis"]]
+        assert np.all(np.count_nonzero(singles, axis=1) == 1)
+    mtime = p1.stat().st_mtime_ns
+    assert generate_shard(demo_cfg(tmp_path / "a")) == p1 and p1.stat().st_mtime_ns == mtime  # skipped
+    with pytest.raises(ValueError, match="different generator config"):
+        generate_shard(demo_cfg(tmp_path / "a", styles_per_scene=4, shard=1))
+    with pytest.raises(ValueError, match="budget"):
+        generate_shard(demo_cfg(tmp_path / "c", budget="huge"))
+    manifest = build_manifest(tmp_path / "a")
+    assert manifest["samples"] == K and manifest["shards"] == ["shard_00000.npz"]
+    assert json.loads((tmp_path / "a" / "manifest.json").read_text())["counts"] == manifest["counts"]
+    assert "single-axis labels" in card(manifest)
