@@ -63,11 +63,11 @@ AGGREGATE_METRICS = {
     "ttg": ("ttg", 1.0, True),
     "pl": ("pl", 1.0, True),
     "mean_d": ("mean_d", 1.0, False),
-    "psi": ("psi", 1.0, False),
+    "psi": ("psi", 100.0, False),
     "psb": ("psb", 1.0, False),
-    "tcr": ("tcr", 1.0, False),
-    "pcr": ("pcr", 1.0, False),
-    "gsr": ("gsr", 1.0, False),
+    "tcr": ("tcr", 100.0, False),
+    "pcr": ("pcr", 100.0, False),
+    "gsr": ("gsr", 100.0, False),
     "latency_median_ms": ("latency_median_ms", 1.0, False),
     "latency_p95_ms": ("latency_p95_ms", 1.0, False),
     "num_steps": ("num_steps", 1.0, False),
@@ -405,7 +405,7 @@ def aggregate(df: pd.DataFrame, by: Sequence[str], n_boot: int = 10000, seed: in
     * ``sr``/``tr``/``cr`` (and ``cr_agent``/``cr_map``): percent of the valid
       episodes that succeeded / timed out / collided;
     * ``ttg``/``pl``: mean over successful episodes;
-    * every other metric: NaN-aware mean over episodes (PSB and GSR are NaN
+    * every other metric: NaN-aware mean over episodes, PSI/TCR/PCR/GSR in percent as in the paper (PSB and GSR are NaN
       where undefined);
     * ``<m>_lo``/``<m>_hi``: 95 % percentile bootstrap CI.  A scene is the set of
       rows sharing ``scene_cols`` (each row is its own scene when a column is

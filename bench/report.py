@@ -41,7 +41,7 @@ METRIC_DISPLAY = {
     "sr": ("SR (%)", 1), "tr": ("TR (%)", 1), "cr": ("CR (%)", 1),
     "cr_agent": ("CR agent (%)", 1), "cr_map": ("CR map (%)", 1),
     "ttg": ("TTG (s)", 2), "pl": ("PL (m)", 2), "mean_d": ("MeanD (m)", 2),
-    "psi": ("PSI", 3), "psb": ("PSB", 2), "tcr": ("TCR", 3), "pcr": ("PCR", 3), "gsr": ("GSR", 3),
+    "psi": ("PSI (%)", 2), "psb": ("PSB", 3), "tcr": ("TCR (%)", 2), "pcr": ("PCR (%)", 2), "gsr": ("GSR (%)", 2),
     "latency_median_ms": ("Latency med. (ms)", 1), "latency_p95_ms": ("Latency p95 (ms)", 1),
     "num_steps": ("Steps", 1),
 }
@@ -252,7 +252,7 @@ def to_markdown(table: pd.DataFrame, keys: Optional[Sequence[str]] = None, metri
         body += [[str(int(v)) for v in table["n_episodes"]], [str(int(v)) for v in table["n_errors"]]]
         nz_cols = [f"n_nonzero_{m}" for m in SOCIAL_METRICS]
         if table.attrs.get("nonzero") and all(c in table.columns for c in nz_cols):
-            header.append("Scenes ≠ 0 (" + "/".join(METRIC_DISPLAY[m][0] for m in SOCIAL_METRICS) + ")")
+            header.append("Scenes ≠ 0 (" + "/".join(METRIC_DISPLAY[m][0].split(" (")[0] for m in SOCIAL_METRICS) + ")")
             body.append(["/".join(str(int(v)) for v in r) for r in table[nz_cols].to_numpy()])
     esc = lambda s: str(s).replace("|", "\\|")  # noqa: E731
     lines = ["| " + " | ".join(esc(h) for h in header) + " |",
