@@ -10,6 +10,8 @@ in the same process, because the machines are noisy.
 from __future__ import annotations
 
 import argparse
+import contextlib
+import io
 import statistics
 import tempfile
 import time
@@ -33,7 +35,7 @@ def print_table(title: str, header: list[str], rows: list[list]) -> None:
     print("| " + " | ".join(header) + " |")
     print("|" + "|".join("---" for _ in header) + "|")
     for r in rows:
-        print("| " + " | ".join(f"{v:.1f}" if isinstance(v, float) else str(v) for v in r) + " |")
+        print("| " + " | ".join(f"{v:.2f}" if isinstance(v, float) else str(v) for v in r) + " |")
 
 
 def bench_env(num_scenes: int = 50, repeats: int = 2000) -> None:
@@ -83,24 +85,26 @@ def bench_env(num_scenes: int = 50, repeats: int = 2000) -> None:
                 v, w = planner.act(sim.observation())
                 sim.step(v, w)
 
-    def full():
+    def full(batch_size):
         cfg = OmegaConf.create({
             "planner": {"_target_": "baselines.orca_planner.OrcaPlanner"},
             "suite": {"name": "random_crowd", "start": 0, "stop": num_scenes},
-            "env": {}, "run": {"batch_size": 32, "seed": 0, "save_logs": False, "progress": False},
+            "env": {}, "run": {"batch_size": batch_size, "seed": 0, "save_logs": False, "progress": False},
         })
-        with tempfile.TemporaryDirectory() as d:
+        with tempfile.TemporaryDirectory() as d, contextlib.redirect_stdout(io.StringIO()):
             evaluate(cfg, d)
 
     bare()  # warm-up (numba, imports)
-    tb, tf = [], []
-    for _ in range(3):
+    tb, t1, t32 = [], [], []
+    for _ in range(5):
         t0 = time.perf_counter(); bare(); tb.append(time.perf_counter() - t0)  # noqa: E702
-        t0 = time.perf_counter(); full(); tf.append(time.perf_counter() - t0)  # noqa: E702
-    b, f = statistics.median(tb), statistics.median(tf)
-    print_table(f"Evaluator overhead, ORCA baseline, {num_scenes} random_crowd episodes (median of 3)",
-                ["bare env+planner loop s", "bench.evaluate s", "ratio", "target"],
-                [[b, f, f"{f / b:.3f}", "<= 1.10"]])
+        t0 = time.perf_counter(); full(1); t1.append(time.perf_counter() - t0)  # noqa: E702
+        t0 = time.perf_counter(); full(32); t32.append(time.perf_counter() - t0)  # noqa: E702
+    b, f1, f32 = statistics.median(tb), statistics.median(t1), statistics.median(t32)
+    print_table(f"Evaluator overhead, ORCA baseline, {num_scenes} random_crowd episodes (median of 5)",
+                ["bare env+planner loop s", "bench.evaluate, one episode at a time s", "ratio",
+                 "bench.evaluate, 32 in lockstep s", "ratio", "target"],
+                [[b, f1, f"{f1 / b:.3f}", f32, f"{f32 / b:.3f}", "<= 1.10"]])
 
 
 SECTIONS = {"env": bench_env}

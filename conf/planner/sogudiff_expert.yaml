@@ -3,3 +3,4 @@ _target_: planners.sogudiff.online_expert.OnlineExpertPlanner
 style: {prox: 0.0, pass: 0.0, yield: 0.0, group: 0.0}
 budget: default
 seed: 0
+use_projection: true

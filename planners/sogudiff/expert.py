@@ -47,7 +47,7 @@ import math
 import time
 import zlib
 from dataclasses import dataclass, field
-from typing import Optional, Sequence
+from typing import Sequence
 
 import numpy as np
 
@@ -131,8 +131,10 @@ BUDGETS = {
     "paper": ExpertBudget(n_modes=4),
     # sized for one core of this project's 2-core Xeon: median <= 0.1 s per (scene, style)
     # on the geometric style scenes (see the report / expert_check).
-    "default": ExpertBudget(n_uniform=256, n_ar=640, n_soft=127, n_presort=512, n_seeds=4, n_iters=5,
-                            n_samples=160, noise=(0.8, 2.0), decay=0.8, n_modes=3),
+    # (1024-sequence pool, pre-sort 512, 6 seeds x 12 iterations x 128 samples = 9216 MPPI rollouts);
+    # keeps >= 90 % of the paper budget's style effects in expert_check.
+    "default": ExpertBudget(n_uniform=256, n_ar=640, n_soft=127, n_presort=512, n_seeds=6, n_iters=12,
+                            n_samples=128, n_modes=3),
 }
 
 

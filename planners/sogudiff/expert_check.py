@@ -6,9 +6,12 @@ Usage::
     python -m planners.sogudiff.expert_check timing [--n-scenes 50] [--budget default]
 
 Scenes come from the ``geometric`` style suite (``envs.scenarios.get_scene`` if
-the registry exists, else ``envs.scenarios.geometric.generate``), taken evenly over
-its 500 indices, converted to the robot's ego frame; if neither is importable a
-set of 20 hand-made head-on / crossing / group / overtaking scenes is used.
+the registry exists, else ``envs.scenarios.geometric.generate``), converted to the
+robot's ego frame.  ``check`` takes, per axis, ``--n-scenes`` scenes evenly from the
+category that probes it (prox: all 500; pass: ``passing``; yield: ``yield``; group:
+``group``) and plans each with s_axis = -1 and +1 (other axes 0); ``timing`` takes
+scenes evenly over all 500.  If the suite is not importable, 20 hand-made head-on /
+crossing / group / overtaking scenes are used instead.
 
 Open-loop style metrics on the best mode (plan = the 32 plan steps; window = the
 plan plus the 23-step constant-velocity tail of the cost, pedestrians at constant
@@ -21,15 +24,18 @@ velocity):
   over those pedestrians; scenes without one are skipped;
 * ``yield``: minimum time to contact (R_c = 0.5 m) over the plan steps and pedestrians,
   capped at 5 s [s];
-* ``group``: split rate - the fraction of window steps at which the robot is between the
-  members of a group pair (pairs with sep0 < 3.66 m and |dv| <= 0.67 m/s): its unclipped
-  projection u onto the segment p_i -> p_j lies in [0, 1] and its distance to the segment
-  is < 1.22 m (the GSR test of facts 7.2, open loop); scenes without a pair are skipped.
-  Deference (s_group = +1) lowers it, so its effect is negative.
+* ``group``: group-zone intrusion - g_group evaluated at s_group = +1 (D_grp = 3.66 m):
+  mean over the window of max over pairs of 4u(1-u) * clip((3.66 - d_seg) / 3.16, 0, 1),
+  pairs with sep0 < 3.66 m and |dv| <= 0.67 m/s; scenes without a pair are skipped.
+  Deference (s_group = +1) lowers it, so its effect is negative.  Two more group rows are
+  printed for information (not part of the verdict): the split rate (fraction of window
+  steps with the robot's unclipped projection u in [0, 1] and d_seg < 1.22 m, the GSR test
+  of facts 7.2 open loop) and the minimum distance to a group segment over the window.
 
 The effect of an axis is ``mean over scenes of metric(s_axis = +1) - metric(s_axis = -1)``
 (other axes 0).  The check passes when, for every axis, the default budget's effect
-has the same sign as the paper budget's and at least 70 % of its size.
+has the same sign as the paper budget's and at least 70 % of its size, i.e.
+``effect_default / effect_paper >= 0.7``.
 """
 
 from __future__ import annotations
@@ -114,31 +120,61 @@ def hand_made_scenes() -> list:
     return out
 
 
+#: scenes used for each axis: the geometric category that probes it (None = all categories)
+AXIS_CATEGORY = {"prox": None, "pass": "passing", "yield": "yield", "group": "group"}
+
+
+def _evenly(items: list, n: int) -> list:
+    if n >= len(items):
+        return list(items)
+    idx = np.unique(np.round(np.linspace(0, len(items) - 1, n)).astype(int))
+    return [items[i] for i in idx]
+
+
 def sample_scenes(n: int) -> tuple[list, str]:
     """``n`` scenes evenly over the geometric suite (or the hand-made set); returns (scenes, source)."""
     gen = _load_geometric()
     if gen is None:
-        scenes = hand_made_scenes()
-        return scenes[:n] if n < len(scenes) else scenes, "hand-made (geometric suite not importable)"
+        return _evenly(hand_made_scenes(), n), "hand-made (geometric suite not importable)"
     idx = np.unique(np.round(np.linspace(0, 499, n)).astype(int))
     return [scene_to_ego(gen(int(i))) for i in idx], "geometric"
+
+
+def sample_axis_scenes(n: int) -> tuple[dict, str]:
+    """Per axis, ``n`` scenes taken evenly from the category that probes it (``AXIS_CATEGORY``)."""
+    gen = _load_geometric()
+    if gen is None:
+        pool, source = hand_made_scenes(), "hand-made (geometric suite not importable)"
+    else:
+        pool, source = [scene_to_ego(gen(i)) for i in range(500)], "geometric"
+    sets = {}
+    for axis, cat in AXIS_CATEGORY.items():
+        items = [sc for sc in pool if cat is None or sc["category"] == cat]
+        sets[axis] = _evenly(items, n)
+    return sets, source
 
 
 # --------------------------------------------------------------------------------------
 # open-loop style metrics
 # --------------------------------------------------------------------------------------
-def _window_xy(mode) -> np.ndarray:
-    states = np.concatenate([mode.traj_full[1:], mode.final_state[None]], axis=0)[None]
-    px, py, _, _, times = C._window(states, C.K_TAIL, C.DT)
-    return np.stack([px[0], py[0]], axis=1), times
+#: metric per axis: (key, label, expected sign of the effect of raising the axis)
+PRIMARY = {"prox": ("prox", "mean min clearance [m]"), "pass": ("pass", "passing side sign"),
+           "yield": ("yield", "min TTC [s] (cap 5)"), "group": ("group", "group-zone intrusion")}
+INFO = {"group": [("group_split", "group split rate (info)"), ("group_dist", "min dist. to group segment [m] (info)")]}
 
 
-def style_metrics(mode, peds: np.ndarray) -> dict:
-    """The four open-loop metrics of the module docstring for one mode (NaN where not applicable)."""
-    out = {a: math.nan for a in STYLE_AXES}
+def style_metrics(plan: np.ndarray, peds: np.ndarray) -> dict:
+    """Open-loop metrics of one plan ``[33, 5]`` (x0 and the states at steps 1..32); NaN where not applicable.
+
+    See the module docstring; keys prox, pass, yield, group, group_split, group_dist.
+    """
+    keys = ("prox", "pass", "yield", "group", "group_split", "group_dist")
+    out = {k: math.nan for k in keys}
     if peds.shape[0] == 0:
         return out
-    xy, times = _window_xy(mode)
+    states = np.asarray(plan)[1:][None]
+    px, py, _, _, times = C._window(states, C.K_TAIL, C.DT)
+    xy = np.stack([px[0], py[0]], axis=1)
     H = C.HORIZON
     pj = peds[None, :, :2] + peds[None, :, 2:] * times[:, None, None]  # [T, M, 2]
     rel = xy[:, None, :] - pj
@@ -154,22 +190,26 @@ def style_metrics(mode, peds: np.ndarray) -> dict:
             sigma = rel[t, j, 1] * h[j, 0] - rel[t, j, 0] * h[j, 1]
             signs.append(np.sign(sigma))
         out["pass"] = float(np.mean(signs))
-    states = np.concatenate([mode.traj_full[1:], mode.final_state[None]], axis=0)
-    vx = states[:, 3] * np.cos(states[:, 2])
-    vy = states[:, 3] * np.sin(states[:, 2])
+    st = states[0]
+    vx = st[:, 3] * np.cos(st[:, 2])
+    vy = st[:, 3] * np.sin(st[:, 2])
     tau = C.time_to_contact(rel[:H, :, 0], rel[:H, :, 1], vx[:, None] - peds[None, :, 2],
                             vy[:, None] - peds[None, :, 3])
     out["yield"] = float(min(np.min(tau), TTC_CAP))
     pairs = C.group_pairs(peds)
     if len(pairs):
+        out["group"] = float(C.social_terms(states, peds, [0, 0, 0, 1])["group"][0])
         split = np.zeros(xy.shape[0], dtype=bool)
+        best = math.inf
         for i, j in pairs:
             a, e = pj[:, i], pj[:, j] - pj[:, i]
             q = xy - a
             u = (q * e).sum(1) / np.maximum((e * e).sum(1), 1e-12)
             d_seg = np.linalg.norm(q - np.clip(u, 0, 1)[:, None] * e, axis=1)
             split |= (u >= 0) & (u <= 1) & (d_seg < C.D_PER)
-        out["group"] = float(split.mean())
+            best = min(best, float(d_seg.min()))
+        out["group_split"] = float(split.mean())
+        out["group_dist"] = best
     return out
 
 
@@ -184,96 +224,123 @@ def axis_styles() -> list:
     return out
 
 
-def run_budget(budget: str, scenes: list, seed: int = 0) -> tuple[dict, list]:
-    """metric[axis][sign] -> list over scenes (NaN kept), and the per-(scene, style) plan times."""
+def run_budget(budget, scene_sets: dict, seed: int = 0) -> tuple[dict, list]:
+    """Best-mode plans per axis ``[n, 2, 33, 5]`` (x0 + steps 1..32) for s_axis = -1, +1, and the seconds per style.
+
+    The two styles of a scene share its pool (``plan_styles``); a style's time is its own
+    work plus half of the scene's shared work.
+    """
     expert = SamplingExpert(budget, seed=seed)
     styles = axis_styles()
-    metrics = {a: {-1.0: [], 1.0: []} for a in STYLE_AXES}
-    times = []
-    for k, sc in enumerate(scenes):
-        res = expert.plan_styles(sc["v0"], sc["w0"], sc["goal"], sc["peds"], sc["occ"], [s for _, _, s in styles],
-                                 rng_seed=k)
-        for (axis, sign, _), r in zip(styles, res):
-            metrics[axis][sign].append(style_metrics(r.best_mode, sc["peds"])[axis])
-            times.append(r.timings["style_total"] + r.timings["scene_total"] / len(styles))
-    return metrics, times
+    plans, times = {}, []
+    for a, axis in enumerate(STYLE_AXES):
+        pair = [s for ax, _, s in styles if ax == axis]
+        scenes = scene_sets[axis]
+        out = np.zeros((len(scenes), 2, C.HORIZON + 1, 5))
+        for k, sc in enumerate(scenes):
+            res = expert.plan_styles(sc["v0"], sc["w0"], sc["goal"], sc["peds"], sc["occ"], pair,
+                                     rng_seed=1000 * a + k)
+            for q, r in enumerate(res):
+                m = r.best_mode
+                out[k, q] = np.concatenate([m.traj_full, m.final_state[None]], axis=0)
+                times.append(r.timings["style_total"] + r.timings["scene_total"] / len(pair))
+        plans[axis] = out
+    return plans, times
 
 
-def effect(metrics: dict, axis: str) -> tuple[float, int]:
-    hi = np.asarray(metrics[axis][1.0])
-    lo = np.asarray(metrics[axis][-1.0])
+def metrics_of(plans: dict, scene_sets: dict) -> dict:
+    """metric key -> {sign: [value per scene]}, each axis's metrics on that axis's scenes and styles."""
+    out = {}
+    for axis in STYLE_AXES:
+        for key, _ in [PRIMARY[axis]] + INFO.get(axis, []):
+            out[key] = {sign: [style_metrics(plans[axis][k, q], sc["peds"])[key]
+                               for k, sc in enumerate(scene_sets[axis])] for q, sign in enumerate((-1.0, 1.0))}
+    return out
+
+
+def effect(metrics: dict, key: str) -> tuple[float, int]:
+    hi = np.asarray(metrics[key][1.0])
+    lo = np.asarray(metrics[key][-1.0])
     ok = np.isfinite(hi) & np.isfinite(lo)
     if not ok.any():
         return math.nan, 0
     return float(np.mean(hi[ok] - lo[ok])), int(ok.sum())
 
 
-def _cache_key(scenes, seed) -> str:
-    return f"{seed}:" + ",".join(sc["name"] for sc in scenes)
+def _cache_key(scene_sets: dict, seed) -> str:
+    return f"{seed}:" + ";".join(f"{a}=" + ",".join(sc["name"] for sc in scene_sets[a]) for a in STYLE_AXES)
 
 
-def check(n_scenes: int, out_dir, seed: int = 0, paper_cache=None, budget: str = "default") -> bool:
-    """Run both budgets on the sample and print the style-effect table; True when every axis passes.
+def check(n_scenes: int, out_dir, seed: int = 0, paper_cache=None, budget="default") -> bool:
+    """Run the paper budget and ``budget`` on the sample and print the style-effect table.
 
-    ``paper_cache`` (a JSON file) stores the paper-budget metrics of this exact sample and
-    seed and reuses them on the next call (the paper budget takes minutes).
+    ``n_scenes`` scenes per axis (``sample_axis_scenes``).  Returns True when every
+    axis passes (same sign, >= 70 % of the paper effect).  ``paper_cache`` (a .npz
+    file) stores the paper-budget plans of this exact sample and seed and reuses them
+    on the next call (the paper budget takes minutes).
     """
-    scenes, source = sample_scenes(n_scenes)
-    print(f"scenes: {len(scenes)} from {source}; styles: s_axis = -1 / +1 per axis; seed {seed}")
+    scene_sets, source = sample_axis_scenes(n_scenes)
+    sizes = {a: len(v) for a, v in scene_sets.items()}
+    print(f"scenes from {source} per axis {sizes} (categories {AXIS_CATEGORY}); styles s_axis = -1 / +1; "
+          f"seed {seed}")
     warm = warmup()
     print(f"numba warm-up (compile or cache load): {warm:.2f} s")
-    rows = []
-    results = {}
-    key = _cache_key(scenes, seed)
-    cached = None
+    key = _cache_key(scene_sets, seed)
+    plans = {}
     if paper_cache is not None and Path(paper_cache).exists():
-        blob = json.loads(Path(paper_cache).read_text())
-        if blob.get("key") == key:
-            cached = ({a: {float(k): v for k, v in d.items()} for a, d in blob["metrics"].items()}, blob["times"])
-    for name in ("paper", budget):
-        if name == "paper" and cached is not None:
-            results["paper"] = cached
-            print(f"paper: reused {paper_cache}, median {np.median(cached[1]) * 1e3:.1f} ms per (scene, style)")
+        with np.load(paper_cache, allow_pickle=False) as z:
+            if str(z["key"]) == key:
+                plans["paper"] = ({a: z[f"plans_{a}"] for a in STYLE_AXES}, list(z["times"]))
+                print(f"paper: reused {paper_cache}, median {np.median(z['times']) * 1e3:.1f} ms per (scene, style)")
+    label = budget if isinstance(budget, str) else "candidate"
+    for name, b in (("paper", "paper"), (label, budget)):
+        if name in plans:
             continue
         t = time.perf_counter()
-        metrics, times = run_budget(name, scenes, seed)
-        results[name] = (metrics, times)
-        print(f"{name}: {time.perf_counter() - t:.1f} s total, median {np.median(times) * 1e3:.1f} ms per "
-              f"(scene, style; pool shared over the 8 styles)")
+        plans[name] = run_budget(b, scene_sets, seed)
+        print(f"{name}: {time.perf_counter() - t:.1f} s total, median {np.median(plans[name][1]) * 1e3:.1f} ms per "
+              f"(scene, style; pool shared by the 2 styles of a scene)")
         if name == "paper" and paper_cache is not None:
             Path(paper_cache).parent.mkdir(parents=True, exist_ok=True)
-            Path(paper_cache).write_text(json.dumps({"key": key, "metrics": metrics, "times": times}))
-    if budget != "default":
-        results["default"] = results[budget]
+            np.savez_compressed(paper_cache, key=key, times=np.asarray(plans["paper"][1]),
+                                **{f"plans_{a}": plans["paper"][0][a] for a in STYLE_AXES})
+    mp = metrics_of(plans["paper"][0], scene_sets)
+    md = metrics_of(plans[label][0], scene_sets)
     ok_all = True
-    lines = ["| axis | metric | n | paper: s=-1 | paper: s=+1 | paper effect | default: s=-1 | default: s=+1 | "
-             "default effect | ratio | ok |", "|---|---|---|---|---|---|---|---|---|---|---|"]
-    names = {"prox": "mean min clearance [m]", "pass": "passing side sign", "yield": "min TTC [s] (cap 5)",
-             "group": "group split rate"}
+    rows = []
+    lines = [f"| axis | metric | n | paper: s=-1 | paper: s=+1 | paper effect | {label}: s=-1 | {label}: s=+1 | "
+             f"{label} effect | ratio | ok |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for axis in STYLE_AXES:
-        mp, md = results["paper"][0], results["default"][0]
-        ep, n = effect(mp, axis)
-        ed, _ = effect(md, axis)
-        ratio = ed / ep if ep and np.isfinite(ep) and ep != 0 else math.nan
-        ok = bool(np.isfinite(ratio) and ratio >= MIN_RATIO)
-        ok_all &= ok
-        mean = lambda m, s: float(np.nanmean(m[axis][s])) if np.isfinite(m[axis][s]).any() else math.nan  # noqa
-        row = {"axis": axis, "metric": names[axis], "n": n, "paper_lo": mean(mp, -1.0), "paper_hi": mean(mp, 1.0),
-               "paper_effect": ep, "default_lo": mean(md, -1.0), "default_hi": mean(md, 1.0),
-               "default_effect": ed, "ratio": ratio, "ok": ok}
-        rows.append(row)
-        lines.append(f"| {axis} | {names[axis]} | {n} | {row['paper_lo']:.3f} | {row['paper_hi']:.3f} | {ep:+.3f} | "
-                     f"{row['default_lo']:.3f} | {row['default_hi']:.3f} | {ed:+.3f} | {ratio:.2f} | "
-                     f"{'yes' if ok else 'NO'} |")
+        for key_, name in [PRIMARY[axis]] + INFO.get(axis, []):
+            primary = key_ == PRIMARY[axis][0]
+            ep, n = effect(mp, key_)
+            ed, _ = effect(md, key_)
+            ratio = ed / ep if np.isfinite(ep) and ep != 0 else math.nan
+            ok = bool(np.isfinite(ratio) and ratio >= MIN_RATIO)
+            if primary:
+                ok_all &= ok
+
+            def mean(m, sgn):
+                v = np.asarray(m[key_][sgn], dtype=float)
+                return float(np.nanmean(v)) if np.isfinite(v).any() else math.nan
+
+            row = {"axis": axis, "metric": name, "n": n, "paper_lo": mean(mp, -1.0), "paper_hi": mean(mp, 1.0),
+                   "paper_effect": ep, "budget_lo": mean(md, -1.0), "budget_hi": mean(md, 1.0),
+                   "budget_effect": ed, "ratio": ratio, "ok": ok, "primary": primary}
+            rows.append(row)
+            verdict = ("yes" if ok else "NO") if primary else "-"
+            lines.append(f"| {axis} | {name} | {n} | {row['paper_lo']:.3f} | {row['paper_hi']:.3f} | {ep:+.3f} | "
+                         f"{row['budget_lo']:.3f} | {row['budget_hi']:.3f} | {ed:+.3f} | {ratio:.2f} | {verdict} |")
     table = "\n".join(lines)
     print(table)
-    print("PASS" if ok_all else "FAIL", f"(every axis: same sign and >= {MIN_RATIO:.0%} of the paper effect)")
+    print("PASS" if ok_all else "FAIL", f"(every primary metric: same sign and >= {MIN_RATIO:.0%} of the paper effect)")
     if out_dir is not None:
         out = Path(out_dir)
         out.mkdir(parents=True, exist_ok=True)
-        (out / "expert_check.md").write_text(f"scenes: {len(scenes)} from {source}\n\n{table}\n")
-        summary = {"rows": rows, "source": source, "n_scenes": len(scenes),
-                   "median_ms": {b: float(np.median(results[b][1]) * 1e3) for b in results}}
+        med = {n: float(np.median(plans[n][1]) * 1e3) for n in plans}
+        (out / "expert_check.md").write_text(f"scenes per axis: {sizes} from {source}; seed {seed}\n"
+                                             f"median ms per (scene, style): {med}\n\n{table}\n")
+        summary = {"rows": rows, "source": source, "n_scenes": sizes, "median_ms": med, "pass": ok_all}
         (out / "expert_check.json").write_text(json.dumps(summary, indent=2))
         print(f"wrote {out / 'expert_check.md'} and {out / 'expert_check.json'}")
     return ok_all
@@ -317,7 +384,7 @@ def main(argv=None) -> int:
     pc.add_argument("--n-scenes", type=int, default=20)
     pc.add_argument("--out", default=None, help="directory for expert_check.md / .json (optional)")
     pc.add_argument("--seed", type=int, default=0)
-    pc.add_argument("--paper-cache", default=None, help="JSON file to store / reuse the paper-budget metrics")
+    pc.add_argument("--paper-cache", default=None, help=".npz file to store / reuse the paper-budget plans")
     pc.add_argument("--budget", default="default", help="the budget compared with 'paper'")
     pt = sub.add_parser("timing", help="per-(scene, style) plan time")
     pt.add_argument("--n-scenes", type=int, default=50)

@@ -217,58 +217,69 @@ class ConditionEncoder(nn.Module):
         self.style_type = _learned(NUM_STYLE_AXES, d)
         self.null_style = _learned(NUM_STYLE_AXES, d)
         self.style_norm = nn.LayerNorm(d)
-        layer = nn.TransformerEncoderLayer(d, cfg.encoder_heads, cfg.encoder_ff, dropout=0.0, batch_first=True,
-                                           norm_first=True)
-        self.encoder = nn.TransformerEncoder(layer, cfg.encoder_layers, enable_nested_tensor=False)
+        self.layers = nn.ModuleList([TokenEncoderLayer(d, cfg.encoder_heads, cfg.encoder_ff)
+                                     for _ in range(cfg.encoder_layers)])
         self.out_norm = nn.LayerNorm(d)
-
-    def scene_tokens(self, start, goal, obstacles, obstacle_mask, occupancy, has_map):
-        """Real (not dropped) scene embeddings of ``B`` scenes: start/goal ``[B, d]``, pedestrians
-        ``[B, 10, d]`` and map ``[B, 49, d]`` (null map where ``has_map`` is False; the map CNN only
-        runs for scenes that have a map)."""
-        obstacles = torch.where(obstacle_mask[..., None], obstacles, torch.zeros_like(obstacles))
-        start_t = self.start_mlp(start)
-        goal_t = self.goal_mlp(goal)
-        obs_t = self.obstacle_mlp(obstacles)
-        b, d = start.shape[0], self.cfg.token_dim
-        map_t = self.null_map.expand(b, -1, -1)
-        if bool(has_map.any()):
-            real = self.map_encoder(occupancy[has_map]) + self.map_type
-            map_t = map_t.clone()
-            map_t[has_map] = real.to(map_t.dtype)
-        return start_t, goal_t, obs_t, map_t
 
     def forward(self, start, goal, obstacles, obstacle_mask, occupancy, has_map, style, scene_keep, style_keep,
                 index: Optional[torch.Tensor] = None):
         """Encode ``B'`` conditioning variants of ``B`` scenes.
 
         Scene arrays are ``[B, ...]`` (normalised, see :mod:`planners.sogudiff.dataset`); ``style``,
-        ``scene_keep`` and ``style_keep`` are ``[B', ...]`` and ``index [B']`` (default ``arange(B)``)
-        says which scene each variant belongs to.  Returns ``(tokens [B', 65, d], valid [B', 65])``
-        where ``valid`` is the attention key mask (True = attend): padded pedestrian slots are
-        invalid unless the scene is dropped (then every slot holds its null token).
+        ``scene_keep`` and ``style_keep`` are ``[B', ...]`` and ``index [B']`` (default: ``B' = B``,
+        one variant per scene) says which scene each variant belongs to, so the scene embeddings
+        and the map CNN run once per scene.  Returns ``(tokens [B', 65, d], valid [B', 65])`` where
+        ``valid`` is the attention key mask (True = attend): padded pedestrian slots are invalid
+        unless the scene is dropped (then every slot holds its null token).
         """
-        if index is None:
-            index = torch.arange(start.shape[0], device=start.device)
-        has_map_v = has_map[index] & scene_keep
-        need_map = torch.zeros_like(has_map)
-        need_map[index[has_map_v]] = True
-        start_t, goal_t, obs_t, map_t = self.scene_tokens(start, goal, obstacles, obstacle_mask, occupancy, need_map)
+        obstacles = torch.where(obstacle_mask[..., None], obstacles, torch.zeros_like(obstacles))
+        start_t = self.start_mlp(start)
+        goal_t = self.goal_mlp(goal)
+        obs_t = self.obstacle_mlp(obstacles)
+        map_t = self.map_encoder(occupancy) + self.map_type
+        if index is not None:
+            start_t, goal_t, obs_t, map_t = start_t[index], goal_t[index], obs_t[index], map_t[index]
+            obstacle_mask, has_map = obstacle_mask[index], has_map[index]
         keep = scene_keep[:, None]
-        start_t = torch.where(keep, start_t[index], self.null_start) + self.type_emb[0]
-        goal_t = torch.where(keep, goal_t[index], self.null_goal) + self.type_emb[1]
-        obs_t = torch.where(keep[..., None], obs_t[index], self.null_obstacles) + self.type_emb[2]
-        map_t = torch.where(has_map_v[:, None, None], map_t[index], self.null_map)
-        map_t = self.map_norm(map_t)
+        start_t = torch.where(keep, start_t, self.null_start) + self.type_emb[0]
+        goal_t = torch.where(keep, goal_t, self.null_goal) + self.type_emb[1]
+        obs_t = torch.where(keep[..., None], obs_t, self.null_obstacles) + self.type_emb[2]
+        map_t = self.map_norm(torch.where((has_map & scene_keep)[:, None, None], map_t, self.null_map))
         style_t = torch.stack([mlp(style[:, i:i + 1]) + self.style_type[i] for i, mlp in enumerate(self.style_mlps)], 1)
         style_t = self.style_norm(torch.where(style_keep[..., None], style_t, self.null_style))
         tokens = torch.cat([start_t[:, None], goal_t[:, None], obs_t, map_t, style_t], dim=1)
-        ones = torch.ones(tokens.shape[0], 1, dtype=torch.bool, device=tokens.device)
-        obs_valid = obstacle_mask[index] | ~scene_keep[:, None]
-        valid = torch.cat([ones, ones, obs_valid, ones.expand(-1, self.cfg.map_tokens),
-                           ones.expand(-1, NUM_STYLE_AXES)], dim=1)
-        h = self.encoder(tokens, src_key_padding_mask=~valid)
+        b = tokens.shape[0]
+        ones = torch.ones(b, 2, dtype=torch.bool, device=tokens.device)
+        rest = torch.ones(b, self.cfg.map_tokens + NUM_STYLE_AXES, dtype=torch.bool, device=tokens.device)
+        valid = torch.cat([ones, obstacle_mask | ~keep, rest], dim=1)
+        zero = torch.zeros((), device=tokens.device)
+        bias = torch.where(valid, zero, torch.full_like(zero, float("-inf")))[:, None, None, :]
+        h = tokens
+        for layer in self.layers:
+            h = layer(h, bias)
         return self.out_norm(h), valid
+
+
+class TokenEncoderLayer(nn.Module):
+    """Pre-norm transformer encoder layer (self-attention with a key bias, ReLU feed-forward, dropout 0)."""
+
+    def __init__(self, d: int, heads: int, ff: int):
+        super().__init__()
+        self.heads = heads
+        self.norm1 = nn.LayerNorm(d)
+        self.qkv = nn.Linear(d, 3 * d)
+        self.out = nn.Linear(d, d)
+        self.norm2 = nn.LayerNorm(d)
+        self.ff1 = nn.Linear(d, ff)
+        self.ff2 = nn.Linear(ff, d)
+
+    def forward(self, x: torch.Tensor, key_bias: torch.Tensor) -> torch.Tensor:
+        b, t, d = x.shape
+        dh = d // self.heads
+        q, k, v = self.qkv(self.norm1(x)).view(b, t, 3, self.heads, dh).permute(2, 0, 3, 1, 4)
+        a = torch.softmax(torch.matmul(q, k.transpose(-1, -2)) * (dh ** -0.5) + key_bias, dim=-1)
+        x = x + self.out(torch.matmul(a, v).transpose(1, 2).reshape(b, t, d))
+        return x + self.ff2(F.relu(self.ff1(self.norm2(x))))
 
 
 # ----------------------------------------------------------------------------------------------
@@ -595,7 +606,8 @@ class ConditionalUNet1D(nn.Module):
             elif kind == "down":
                 h = self.layers[idx](h)
             elif kind == "up":
-                h = h.repeat_interleave(2, dim=1)
+                m, length, c = h.shape
+                h = h[:, :, None, :].expand(m, length, 2, c).reshape(m, 2 * length, c)
                 if idx is not None:
                     h = self.layers[idx](h)
         out = self.conv_out(F.silu(self.norm_out(h)))
@@ -634,3 +646,137 @@ class SoGuDiffModel(nn.Module):
 
 def count_parameters(module: nn.Module) -> int:
     return sum(p.numel() for p in module.parameters())
+
+
+# ----------------------------------------------------------------------------------------------
+# Checkpoint format
+# ----------------------------------------------------------------------------------------------
+CHECKPOINT_FORMAT = "sogudiff-checkpoint"
+CFG_MODES = ("union", "joint")
+
+
+def code_version() -> dict:
+    """What wrote a checkpoint: the model code version (must match to load) and the git commit (informational)."""
+    import subprocess
+    from pathlib import Path
+
+    commit = None
+    try:
+        out = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=Path(__file__).resolve().parent,
+                             capture_output=True, text=True, timeout=5)
+        commit = out.stdout.strip() or None
+    except (OSError, subprocess.SubprocessError):
+        pass
+    return {"model_code_version": MODEL_CODE_VERSION, "git_commit": commit, "torch": str(torch.__version__)}
+
+
+@dataclass
+class SoGuDiffCheckpoint:
+    """A loaded checkpoint: the model (EMA weights, eval mode) and everything needed to sample from it."""
+
+    model: SoGuDiffModel
+    config: ModelConfig
+    norm_stats: "object"  # planners.sogudiff.dataset.NormStats
+    cfg_mode: str  # "union" (per_axis and joint guidance) or "joint" (joint guidance only)
+    alphas_cumprod: "object"  # numpy [K] float64 (the DDPM schedule)
+    step: int = 0
+    meta: dict = field(default_factory=dict)
+    path: Optional[str] = None
+
+
+def checkpoint_dict(ema_state: dict, cfg: ModelConfig, norm_stats, cfg_mode: str, alphas_cumprod, step: int,
+                    diffusion: Optional[dict] = None, train_config: Optional[dict] = None,
+                    training_state: Optional[dict] = None) -> dict:
+    """The on-disk layout (``torch.save`` of plain containers and tensors, loadable with weights_only)."""
+    if cfg_mode not in CFG_MODES:
+        raise ValueError(f"cfg_mode = {cfg_mode!r}; allowed: {list(CFG_MODES)}")
+    out = {
+        "format": CHECKPOINT_FORMAT,
+        "code_version": code_version(),
+        "model_config": cfg.to_dict(),
+        "cfg_mode": cfg_mode,
+        "norm_stats": norm_stats.to_dict(),
+        "diffusion": {**(diffusion or {}), "alphas_cumprod": torch.as_tensor(alphas_cumprod, dtype=torch.float64)},
+        "step": int(step),
+        "train_config": train_config or {},
+        "ema": {k: v.detach().cpu().clone() for k, v in ema_state.items()},
+    }
+    if training_state is not None:
+        out["training_state"] = training_state
+    return out
+
+
+def save_checkpoint(obj: dict, path) -> None:
+    """Atomic write (temporary file + rename), so an interrupted save never leaves a broken checkpoint."""
+    import os
+    from pathlib import Path
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    torch.save(obj, tmp)
+    os.replace(tmp, path)
+
+
+def read_checkpoint_dict(path) -> dict:
+    """``torch.load`` with the format checks of :func:`load_checkpoint` (no model built)."""
+    from pathlib import Path
+
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"SoGuDiff checkpoint not found: {str(path)!r}; train one with "
+                                f"`python -m planners.sogudiff.train data_dir=...` or pass an existing .pt file")
+    try:
+        obj = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as err:  # unpickling errors of all kinds
+        raise ValueError(f"{path}: not a readable SoGuDiff checkpoint ({type(err).__name__}: {err})") from err
+    if not isinstance(obj, dict) or obj.get("format") != CHECKPOINT_FORMAT:
+        raise ValueError(f"{path}: not a SoGuDiff checkpoint (format tag {obj.get('format') if isinstance(obj, dict) else None!r}, "
+                         f"expected {CHECKPOINT_FORMAT!r})")
+    version = obj.get("code_version", {}).get("model_code_version")
+    if version != MODEL_CODE_VERSION:
+        raise ValueError(f"{path} was written by model code version {version!r}, but this code is version "
+                         f"{MODEL_CODE_VERSION}; retrain the model with this code, or use the code version that "
+                         f"wrote it (git commit {obj.get('code_version', {}).get('git_commit')!r})")
+    return obj
+
+
+def load_checkpoint(path, device="cpu") -> SoGuDiffCheckpoint:
+    """Load a checkpoint's EMA weights into a fresh model (eval mode).
+
+    Raises ``FileNotFoundError`` for a missing file and ``ValueError`` for a file that is not a
+    SoGuDiff checkpoint, was written by another model code version, or whose config does not match
+    this code (unknown keys, missing or mis-shaped weights); the message says which and what to do.
+    """
+    import numpy as np
+
+    from planners.sogudiff.dataset import NormStats
+
+    obj = read_checkpoint_dict(path)
+    try:
+        cfg = ModelConfig.from_dict(obj["model_config"])
+    except (ValueError, TypeError, KeyError) as err:
+        raise ValueError(f"{path}: its model_config does not match this code ({err}); retrain the model or use the "
+                         f"code version that wrote it") from err
+    model = SoGuDiffModel(cfg)
+    state = obj.get("ema")
+    if not isinstance(state, dict):
+        raise ValueError(f"{path}: no 'ema' weights in the checkpoint")
+    own = model.state_dict()
+    missing = sorted(set(own) - set(state))
+    unexpected = sorted(set(state) - set(own))
+    wrong = sorted(k for k in set(own) & set(state) if tuple(own[k].shape) != tuple(state[k].shape))
+    if missing or unexpected or wrong:
+        raise ValueError(f"{path}: its weights do not match the model its config builds with this code "
+                         f"(missing {missing[:4]}, unexpected {unexpected[:4]}, wrong shape {wrong[:4]}); retrain "
+                         f"the model, or use the code version that wrote it")
+    model.load_state_dict(state)
+    model.to(device).eval()
+    cfg_mode = obj.get("cfg_mode")
+    if cfg_mode not in CFG_MODES:
+        raise ValueError(f"{path}: cfg_mode = {cfg_mode!r}; allowed: {list(CFG_MODES)}")
+    abar = np.asarray(obj["diffusion"]["alphas_cumprod"].numpy(), dtype=np.float64)
+    meta = {k: obj[k] for k in ("code_version", "train_config", "diffusion") if k in obj}
+    return SoGuDiffCheckpoint(model=model, config=cfg, norm_stats=NormStats.from_dict(obj["norm_stats"]),
+                              cfg_mode=cfg_mode, alphas_cumprod=abar, step=int(obj.get("step", 0)), meta=meta,
+                              path=str(path))

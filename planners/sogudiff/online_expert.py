@@ -3,8 +3,13 @@
 Each ``act`` builds the robot-centric conditioning from the observation (ego-frame
 goal, the 10 nearest pedestrians, the local map crop, the carried-over (v0, omega0)),
 runs :class:`planners.sogudiff.expert.SamplingExpert` for the current style and
-executes the first 0.25 s of the best mode: the speed and turn rate of the
-planned state at t = 0.25 s, clipped to the robot's limits (sogudiff-facts 6.5).
+executes the first 0.25 s of the best mode.  As in the paper's ablation ("run
+online as a policy, with an ensuing projection layer"), the best mode is by
+default passed through the same feasibility projection as SoGuDiff
+(:mod:`planners.sogudiff.projection`, 0.65 m clearance) and the command is the
+projected state at t = 0.25 s (sogudiff-facts 6.5), or a controlled stop when the
+projection is rejected; with ``use_projection=false`` the command is the
+expert's own planned (v, omega) at t = 0.25 s, clipped to the robot's limits.
 The style is a constructor argument and can be changed during an episode with
 :meth:`set_style`.
 """
@@ -27,8 +32,9 @@ class OnlineExpertPlanner(Planner):
     metadata = PlannerMetadata(name="sogudiff_expert", kinematics="unicycle", stochastic=True)
 
     def __init__(self, style=(0.0, 0.0, 0.0, 0.0), budget: str = "default", seed: int = 0,
-                 execute_time: float = 0.25):
+                 execute_time: float = 0.25, use_projection: bool = True):
         from planners.sogudiff.expert import SamplingExpert, get_budget
+        from planners.sogudiff.projection import FeasibilityProjection
 
         self.style = validate_style(style, name="style")
         get_budget(budget)
@@ -41,6 +47,7 @@ class OnlineExpertPlanner(Planner):
         self._episode_seed = 0
         self._plan_world: Optional[np.ndarray] = None
         self._info: dict = {}
+        self._projection = FeasibilityProjection() if use_projection else None
 
     def set_style(self, style) -> None:
         self.style = validate_style(style, name="style")
@@ -61,16 +68,28 @@ class OnlineExpertPlanner(Planner):
         res = self._expert.plan(v0, w0, obs.ego_goal(), peds, occ, self.style,
                                 rng_seed=(self._episode_seed * 1009 + self._step) % (2**31 - 1))
         mode = res.best_mode
-        k = min(self.execute_index, mode.traj_full.shape[0] - 1)
-        v, w = float(mode.traj_full[k, 3]), float(mode.traj_full[k, 4])
-        lim = self._limits
-        dv, dw = lim.accel_max * self._dt, lim.alpha_max * self._dt
-        v = float(np.clip(v, max(lim.v_min, v0 - dv), min(lim.v_max, v0 + dv)))
-        w = float(np.clip(w, max(-lim.omega_max, w0 - dw), min(lim.omega_max, w0 + dw)))
-        c, s = math.cos(obs.heading), math.sin(obs.heading)
         xy = mode.traj_full[:, :2]
+        stopped = 0.0
+        if self._projection is not None:
+            from planners.sogudiff.projection import nearest_static_cells, projected_command
+
+            cells = nearest_static_cells(obs.local_map) if obs.has_map else np.zeros((0, 2))
+            proj = self._projection.solve(xy, v0, w0, peds, cells)
+            v, w, was_stopped = projected_command(proj, v0, w0, dt_env=self._dt)
+            stopped = float(was_stopped)
+            if proj.accepted:
+                xy = proj.states[:, :2]
+        else:
+            k = min(self.execute_index, mode.traj_full.shape[0] - 1)
+            v, w = float(mode.traj_full[k, 3]), float(mode.traj_full[k, 4])
+            lim = self._limits
+            dv, dw = lim.accel_max * self._dt, lim.alpha_max * self._dt
+            v = float(np.clip(v, max(lim.v_min, v0 - dv), min(lim.v_max, v0 + dv)))
+            w = float(np.clip(w, max(-lim.omega_max, w0 - dw), min(lim.omega_max, w0 + dw)))
+        c, s = math.cos(obs.heading), math.sin(obs.heading)
         self._plan_world = obs.position + xy @ np.array([[c, s], [-s, c]])
-        self._info = {"plan_ms": 1e3 * (time.perf_counter() - t0), "stopping": float(res.stopping_optimal)}
+        self._info = {"plan_ms": 1e3 * (time.perf_counter() - t0), "stopping": float(res.stopping_optimal),
+                      "projection_stop": stopped}
         self._step += 1
         return v, w
 

@@ -137,7 +137,7 @@ class SoGuDiffPlanner(Planner):
         return self.act_batch([obs], [self._last_id])[0]
 
     def act_batch(self, observations: Sequence[Observation], episode_ids: Sequence[Any]) -> list[tuple[float, float]]:
-        from planners.sogudiff.projection import controlled_stop, extract_action, nearest_static_cells
+        from planners.sogudiff.projection import controlled_stop, extract_action, nearest_static_cells, projected_command
         from planners.sogudiff.selector import select
 
         B = len(observations)
@@ -186,11 +186,13 @@ class SoGuDiffPlanner(Planner):
                     t2 = time.perf_counter()
                     res = self.projection.solve(ref, v_prev, w_prev, peds, cells)
                     info["project_ms"] = 1e3 * (time.perf_counter() - t2)
-                    if res.accepted:
-                        action = extract_action(res, v_prev, w_prev)
-                        st.plan_world = _to_world(obs, res.states[:, :2])
-                    else:
+                    v_cmd, w_cmd, was_stopped = projected_command(res, v_prev, w_prev, dt_env=self._dt)
+                    action = (v_cmd, w_cmd)
+                    if was_stopped:
                         info["projection_rejected"] = 1.0
+                        info["stopped"] = 1.0
+                    else:
+                        st.plan_world = _to_world(obs, res.states[:, :2])
                 else:
                     action = extract_action(self._reference_states(ref, v_prev, w_prev), v_prev, w_prev)
                     st.plan_world = _to_world(obs, ref)

@@ -24,18 +24,23 @@ Solvers (``ProjectionConfig.solver``)
 -------------------------------------
 * ``"gn_sqp"`` (default): our own Gauss-Newton SQP with a fixed budget of 5
   full-step iterations from the candidate warm start, as the paper's acados
-  setting (SQP, Gauss-Newton Hessian, tol 1e-3).  Multiple shooting; each QP is
-  condensed onto the 62 controls (the stage structure is exploited: the state
-  sensitivities are built by forward recursion) and solved by a dense
-  Mehrotra primal-dual interior-point method whose soft rows eliminate the slacks
-  in closed form.  Obstacle rows far from the current iterate are screened out
-  and re-admitted if the QP step violates their linearisation, which gives the
-  same QP solution as the full QP.  Everything runs in one numba kernel; the RK4
-  Jacobians are hand-derived and checked against CasADi in the tests.
+  setting (SQP, Gauss-Newton Hessian, HPIPM-style stage-wise QP, tol 1e-3).
+  Multiple shooting; each QP keeps the stage structure and is solved by a
+  Mehrotra primal-dual interior-point method whose Newton systems are LQ problems
+  solved by a Riccati recursion (O(N) per iteration; the slacks and inequality
+  multipliers are eliminated in closed form, the clearance rows of a node add a
+  2 x 2 block to its position Hessian).  Clearance rows that no trajectory within
+  the speed and acceleration limits can reach (|o_kj| > D(t_k) + r, D the largest
+  distance coverable from v0 by t_k) are left out: they are redundant constraints of
+  the NLP.  Everything runs in one numba kernel; the RK4 Jacobians are
+  hand-derived and checked against CasADi in the tests.
 * ``"ipopt"``: the same NLP (multiple shooting, explicit slacks) in CasADi SX,
   built once per instance, solved by IPOPT to convergence.  The reference.
 * ``"sqpmethod"``: the same NLP through CasADi's ``sqpmethod`` with OSQP and the
-  constant Gauss-Newton Hessian of the objective, 5 iterations.
+  constant Gauss-Newton Hessian of the objective (``hess_lag``), 5 iterations.
+
+The CasADi variants are two orders of magnitude slower at this size (930 slacks);
+``python -m planners.sogudiff.projection_perf`` prints the distribution per variant.
 
 Acceptance (facts 6.4): solver status OK or iteration budget reached, the
 penetration depth r - sqrt(max(r^2 - max_slack, 0)) <= 0.1 m with max_slack the
@@ -63,7 +68,7 @@ from numba import njit
 __all__ = [
     "ProjectionConfig", "ProjectionResult", "FeasibilityProjection", "extract_action", "controlled_stop",
     "projected_command", "nearest_static_cells", "nearest_pedestrians", "warm_start_from_reference",
-    "obstacle_tracks", "rk4_rollout", "SOLVERS",
+    "obstacle_tracks", "rk4_rollout", "rk4_interval_jacobian", "SOLVERS",
 ]
 
 #: Solver variants understood by :class:`FeasibilityProjection`.
@@ -102,9 +107,8 @@ class ProjectionConfig:
     solver: str = "gn_sqp"
     max_sqp_iters: int = 5
     sqp_tol: float = 1e-3
-    screen_margin: float = 0.5  # gn_sqp: obstacle rows enter the QP when d < r + margin (others checked after)
-    qp_max_iters: int = 60
-    qp_tol: float = 1e-9
+    qp_max_iters: int = 50
+    qp_tol: float = 1e-8
     ipopt_tol: float = 1e-8
     ipopt_max_iters: int = 500
 
@@ -121,10 +125,8 @@ class ProjectionConfig:
             val = getattr(self, name)
             if not isinstance(val, (int, float, np.floating)) or not np.isfinite(val) or val <= 0:
                 raise ValueError(f"ProjectionConfig.{name} must be a positive finite number, got {val!r}")
-        for name in ("slack_l1", "screen_margin"):
-            val = getattr(self, name)
-            if not np.isfinite(val) or val < 0:
-                raise ValueError(f"ProjectionConfig.{name} must be a finite number >= 0, got {val!r}")
+        if not np.isfinite(self.slack_l1) or self.slack_l1 < 0:
+            raise ValueError(f"ProjectionConfig.slack_l1 must be a finite number >= 0, got {self.slack_l1!r}")
         if not np.isfinite(self.v_min) or self.v_min >= self.v_max:
             raise ValueError(f"ProjectionConfig.v_min must be finite and < v_max={self.v_max}, got {self.v_min!r}")
         if self.solver not in SOLVERS:
@@ -263,32 +265,13 @@ def rk4_interval_jacobian(x, u, dt: float = 0.05, rk4_steps: int = 2):
 
 
 # ---------------------------------------------------------------------------------------------
-# dense QP with soft rows: Mehrotra primal-dual interior point (numba)
+# stage-wise QP: Mehrotra primal-dual interior point with a Riccati recursion (numba)
 # ---------------------------------------------------------------------------------------------
 @njit(cache=True)
-def _chol_solve(L, b):
-    n = b.shape[0]
-    y = np.empty(n)
-    for i in range(n):
-        acc = b[i]
-        for j in range(i):
-            acc -= L[i, j] * y[j]
-        y[i] = acc / L[i, i]
-    x = np.empty(n)
-    for i in range(n - 1, -1, -1):
-        acc = y[i]
-        for j in range(i + 1, n):
-            acc -= L[j, i] * x[j]
-        x[i] = acc / L[i, i]
-    return x
-
-
-@njit(cache=True)
-def _max_step(t, dt_, lam, dl):
-    a = 1.0
+def _step_to_boundary(t, dtv, lam, dl, a):
     for i in range(t.shape[0]):
-        if dt_[i] < 0.0:
-            r = -t[i] / dt_[i]
+        if dtv[i] < 0.0:
+            r = -t[i] / dtv[i]
             if r < a:
                 a = r
         if dl[i] < 0.0:
@@ -299,133 +282,237 @@ def _max_step(t, dt_, lam, dl):
 
 
 @njit(cache=True)
-def _qp_soft_ipm(H, g, lx, ux, M, lM, uM, q, hs, z, Z, max_iter, tol):
-    """Solve the dense convex QP with soft rows
+def _qp_ipm(A, B, dfc, wpos, eref, r_ctrl, ubar, lbu, ubu, lbx, ubx, rk, rG, rh, z, Z, max_iter, tol,
+            du, dx, s, mu0=1.0, tmin=1e-2):
+    """Solve the SQP subproblem (the QP of one Gauss-Newton iteration) in stage-wise form.
 
-        min 1/2 x'Hx + g'x + sum_i (z s_i + 1/2 Z s_i^2)
-        s.t. lx <= x <= ux,  lM_i <= M_i x <= uM_i (i < q, hard),
-             M_{q+i} x + hs_i + s_i >= 0,  s_i >= 0 (soft rows).
+        min  sum_{k=1}^{N} 1/2 wpos_k ||eref_k + dp_k||^2 + sum_{k=0}^{N-1} 1/2 r ||ubar_k + du_k||^2
+             + sum_i (z s_i + 1/2 Z s_i^2)
+        s.t. dx_{k+1} = A_k dx_k + B_k du_k + dfc_k,  dx_0 = 0
+             lbu_k <= du_k <= ubu_k,  lbx_k <= dx_k[3:5] <= ubx_k (k = 1..N)
+             rh_i + rG_i . dp_{rk_i} + s_i >= 0,  s_i >= 0      (soft clearance rows)
 
-    Mehrotra predictor-corrector; the slacks s are eliminated from the Newton system
-    in closed form (their block is diagonal), leaving one n x n Cholesky per iteration.
-    Returns (x, s, lam_soft, iterations, status) with status 0 = converged, 1 = iteration
-    cap, 2 = numerical failure.
+    with dp_k = dx_k[0:2] and eref_k = p_bar_k - p*_k.  Iterates satisfy the dynamics
+    exactly (start: the defect rollout; Newton steps: zero-defect rollouts), so the
+    interior-point method works in the controls and slacks; every Newton system is an
+    LQ problem solved by a backward Riccati recursion (O(N) per iteration) after the
+    inequality multipliers and the slacks (diagonal blocks) are eliminated.  The
+    clearance rows of a node add a 2 x 2 block to that node's position Hessian.
+
+    Writes du [N, 2], dx [N+1, 5], s [p]; returns (iterations, status) with status 0 =
+    converged, 1 = iteration cap, 2 = numerical failure.
     """
-    n = H.shape[0]
-    p = M.shape[0] - q
-    Mh = M[:q]
-    Ms = M[q:]
-    m = 2 * n + 2 * q + 2 * p
-    # initial point
-    x = np.zeros(n)
-    for i in range(n):
-        if x[i] < lx[i]:
-            x[i] = lx[i]
-        if x[i] > ux[i]:
-            x[i] = ux[i]
-    Mx = M @ x
-    s = np.zeros(p)
+    N = A.shape[0]
+    p = rk.shape[0]
+    # constraint blocks (all as c(y) - t = 0, t >= 0): ul [N,2], uu [N,2], xl [N,2], xu [N,2] (node k+1),
+    # soft rows [p], slack positivity [p]
+    m = 8 * N + 2 * p
+    oUL, oUU, oXL, oXU, o5, o6 = 0, 2 * N, 4 * N, 6 * N, 8 * N, 8 * N + p
+    # --- initial point: du = 0 (clipped), dx = defect rollout, s = max(0, -row) ---------------
+    for k in range(N):
+        for j in range(NU):
+            du[k, j] = min(max(0.0, lbu[k, j]), ubu[k, j])
+    for j in range(NX):
+        dx[0, j] = 0.0
+    for k in range(N):
+        for r in range(NX):
+            acc = dfc[k, r]
+            for mm in range(NX):
+                acc += A[k, r, mm] * dx[k, mm]
+            for mm in range(NU):
+                acc += B[k, r, mm] * du[k, mm]
+            dx[k + 1, r] = acc
     for i in range(p):
-        c = Mx[q + i] + hs[i]
-        if c < 0.0:
-            s[i] = -c
+        kk = rk[i]
+        c = rh[i] + rG[i, 0] * dx[kk, 0] + rG[i, 1] * dx[kk, 1]
+        s[i] = -c if c < 0.0 else 0.0
+    cval = np.empty(m)
     t = np.empty(m)
     lam = np.empty(m)
-    # constraint values c(y)
-    cval = np.empty(m)
 
-    def _cons(x, s, Mx, cval):
-        for i in range(n):
-            cval[i] = x[i] - lx[i]
-            cval[n + i] = ux[i] - x[i]
-        for i in range(q):
-            cval[2 * n + i] = Mx[i] - lM[i]
-            cval[2 * n + q + i] = uM[i] - Mx[i]
+    def constraint_values():
+        for k in range(N):
+            for j in range(NU):
+                cval[oUL + 2 * k + j] = du[k, j] - lbu[k, j]
+                cval[oUU + 2 * k + j] = ubu[k, j] - du[k, j]
+                cval[oXL + 2 * k + j] = dx[k + 1, 3 + j] - lbx[k, j]
+                cval[oXU + 2 * k + j] = ubx[k, j] - dx[k + 1, 3 + j]
         for i in range(p):
-            cval[2 * n + 2 * q + i] = Mx[q + i] + hs[i] + s[i]
-            cval[2 * n + 2 * q + p + i] = s[i]
+            kk = rk[i]
+            cval[o5 + i] = rh[i] + rG[i, 0] * dx[kk, 0] + rG[i, 1] * dx[kk, 1] + s[i]
+            cval[o6 + i] = s[i]
 
-    _cons(x, s, Mx, cval)
+    constraint_values()
     for i in range(m):
-        t[i] = max(cval[i], 1.0)
-        lam[i] = 1.0
-    o5 = 2 * n + 2 * q
-    o6 = o5 + p
+        t[i] = max(cval[i], tmin)
+        lam[i] = mu0 / t[i]
     for i in range(p):
-        lam[o6 + i] = max(z + Z * s[i] - lam[o5 + i], 1.0)
-    gnorm = 1.0
-    for i in range(n):
-        gnorm = max(gnorm, abs(g[i]))
-    gnorm = max(gnorm, z)
+        lam[o6 + i] = max(z + Z * s[i] - lam[o5 + i], mu0)
+        t[o6 + i] = max(s[i], mu0 / lam[o6 + i])
 
-    rd_x = np.empty(n)
-    rd_s = np.empty(p)
+    w = np.empty(m)
     rp = np.empty(m)
     rc = np.empty(m)
-    w = np.empty(m)
     v = np.empty(m)
-    Cdy = np.empty(m)
     dtv = np.empty(m)
     dl = np.empty(m)
     dta = np.empty(m)
     dla = np.empty(m)
-    wrow = np.empty(q + p)
+    Lx = np.zeros((N + 1, NX))
+    Lu = np.zeros((N, NU))
+    Ls = np.empty(p)
     Sd = np.empty(p)
+    wt5 = np.empty(p)
+    Qt = np.zeros((N + 1, NX, NX))
+    Rt = np.zeros((N, NU, NU))
+    P = np.zeros((NX, NX))
+    PA = np.zeros((NX, NX))
+    Kfb = np.zeros((N, NU, NX))
+    Rinv = np.zeros((N, NU, NU))
+    Rux = np.zeros((N, NU, NX))
+    bx = np.zeros((N + 1, NX))
+    bu = np.zeros((N, NU))
+    bs = np.empty(p)
+    pv = np.zeros(NX)
+    pn = np.zeros(NX)
+    kff = np.zeros((N, NU))
+    Dx = np.zeros((N + 1, NX))
+    Du = np.zeros((N, NU))
+    Ds = np.empty(p)
+    lamhat = np.zeros(NX)
+    lamtmp = np.zeros(NX)
+    gscale = max(1.0, z)
     status = 1
     nit = max_iter
-    L = np.empty((n, n))
-    dx = np.empty(n)
-    ds = np.empty(p)
     for it in range(max_iter):
-        # residuals
-        Hx = H @ x
-        lr = np.empty(q + p)
-        for i in range(q):
-            lr[i] = lam[2 * n + i] - lam[2 * n + q + i]
-        for i in range(p):
-            lr[q + i] = lam[o5 + i]
-        MTl = M.T @ lr
-        rdn = 0.0
-        for i in range(n):
-            rd_x[i] = Hx[i] + g[i] - lam[i] + lam[n + i] - MTl[i]
-            rdn = max(rdn, abs(rd_x[i]))
-        for i in range(p):
-            rd_s[i] = z + Z * s[i] - lam[o5 + i] - lam[o6 + i]
-            rdn = max(rdn, abs(rd_s[i]))
-        _cons(x, s, Mx, cval)
-        rpn = 0.0
+        # --- residuals ---------------------------------------------------------------------
+        constraint_values()
         mu = 0.0
+        rpn = 0.0
         for i in range(m):
             rp[i] = cval[i] - t[i]
             rpn = max(rpn, abs(rp[i]))
             mu += t[i] * lam[i]
         mu /= m
-        if rpn < tol * 1e2 and rdn < tol * gnorm * 1e2 and mu < tol:
+        # Lagrangian gradients per stage: L = cost - lam' c
+        for k in range(N + 1):
+            for r in range(NX):
+                Lx[k, r] = 0.0
+        for k in range(1, N + 1):
+            Lx[k, 0] = wpos[k] * (eref[k, 0] + dx[k, 0])
+            Lx[k, 1] = wpos[k] * (eref[k, 1] + dx[k, 1])
+        for k in range(N):
+            for j in range(NU):
+                Lu[k, j] = r_ctrl * (ubar[k, j] + du[k, j]) - lam[oUL + 2 * k + j] + lam[oUU + 2 * k + j]
+                Lx[k + 1, 3 + j] += -lam[oXL + 2 * k + j] + lam[oXU + 2 * k + j]
+        for i in range(p):
+            kk = rk[i]
+            Lx[kk, 0] -= lam[o5 + i] * rG[i, 0]
+            Lx[kk, 1] -= lam[o5 + i] * rG[i, 1]
+            Ls[i] = z + Z * s[i] - lam[o5 + i] - lam[o6 + i]
+        # reduced dual residual (adjoint through the dynamics)
+        rdn = 0.0
+        for r in range(NX):
+            lamhat[r] = Lx[N, r]
+        for k in range(N - 1, -1, -1):
+            for j in range(NU):
+                acc = Lu[k, j]
+                for r in range(NX):
+                    acc += B[k, r, j] * lamhat[r]
+                rdn = max(rdn, abs(acc))
+            for r in range(NX):
+                acc = Lx[k, r]
+                for mm in range(NX):
+                    acc += A[k, mm, r] * lamhat[mm]
+                lamtmp[r] = acc
+            for r in range(NX):
+                lamhat[r] = lamtmp[r]
+        for i in range(p):
+            rdn = max(rdn, abs(Ls[i]))
+        if rpn < tol and rdn < tol * gscale and mu < tol:
             status = 0
             nit = it
             break
-        # reduced normal matrix
+        # --- Newton matrix: stage Hessians, then the Riccati factorisation ---------------------
         for i in range(m):
             w[i] = lam[i] / t[i]
-        for i in range(q):
-            wrow[i] = w[2 * n + i] + w[2 * n + q + i]
+        for k in range(N + 1):
+            for r in range(NX):
+                for c2 in range(NX):
+                    Qt[k, r, c2] = 0.0
+        for k in range(1, N + 1):
+            Qt[k, 0, 0] = wpos[k]
+            Qt[k, 1, 1] = wpos[k]
+        for k in range(N):
+            for j in range(NU):
+                Qt[k + 1, 3 + j, 3 + j] += w[oXL + 2 * k + j] + w[oXU + 2 * k + j]
+                Rt[k, j, j] = r_ctrl + w[oUL + 2 * k + j] + w[oUU + 2 * k + j]
+            Rt[k, 0, 1] = 0.0
+            Rt[k, 1, 0] = 0.0
         for i in range(p):
             Sd[i] = Z + w[o5 + i] + w[o6 + i]
-            wrow[q + i] = w[o5 + i] - w[o5 + i] * w[o5 + i] / Sd[i]
-        Mw = M * wrow.reshape(-1, 1)
-        K = H + M.T @ Mw
-        for i in range(n):
-            K[i, i] += w[i] + w[n + i]
-        ok = True
-        for i in range(n):
-            if not np.isfinite(K[i, i]):
-                ok = False
-        if not ok:
+            wt5[i] = w[o5 + i] - w[o5 + i] * w[o5 + i] / Sd[i]
+            kk = rk[i]
+            g0 = rG[i, 0]
+            g1 = rG[i, 1]
+            Qt[kk, 0, 0] += wt5[i] * g0 * g0
+            Qt[kk, 0, 1] += wt5[i] * g0 * g1
+            Qt[kk, 1, 0] += wt5[i] * g0 * g1
+            Qt[kk, 1, 1] += wt5[i] * g1 * g1
+        for r in range(NX):
+            for c2 in range(NX):
+                P[r, c2] = Qt[N, r, c2]
+        failed = False
+        for k in range(N - 1, -1, -1):
+            # PA = P A_k ; Ruu = Rt + B'PB ; Rux = B'PA ; P <- Qt + A'PA - Rux' Ruu^-1 Rux
+            for r in range(NX):
+                for c2 in range(NX):
+                    acc = 0.0
+                    for mm in range(NX):
+                        acc += P[r, mm] * A[k, mm, c2]
+                    PA[r, c2] = acc
+            r00 = Rt[k, 0, 0]
+            r01 = 0.0
+            r11 = Rt[k, 1, 1]
+            for mm in range(NX):
+                for nn in range(NX):
+                    pb0 = P[mm, nn] * B[k, nn, 0]
+                    pb1 = P[mm, nn] * B[k, nn, 1]
+                    r00 += B[k, mm, 0] * pb0
+                    r01 += B[k, mm, 0] * pb1
+                    r11 += B[k, mm, 1] * pb1
+            for j in range(NU):
+                for c2 in range(NX):
+                    acc = 0.0
+                    for mm in range(NX):
+                        acc += B[k, mm, j] * PA[mm, c2]
+                    Rux[k, j, c2] = acc
+            det = r00 * r11 - r01 * r01
+            if not (det > 0.0) or not (r00 > 0.0):
+                failed = True
+                break
+            Rinv[k, 0, 0] = r11 / det
+            Rinv[k, 1, 1] = r00 / det
+            Rinv[k, 0, 1] = -r01 / det
+            Rinv[k, 1, 0] = -r01 / det
+            for j in range(NU):
+                for c2 in range(NX):
+                    Kfb[k, j, c2] = -(Rinv[k, j, 0] * Rux[k, 0, c2] + Rinv[k, j, 1] * Rux[k, 1, c2])
+            for r in range(NX):
+                for c2 in range(r, NX):
+                    acc = Qt[k, r, c2]
+                    for mm in range(NX):
+                        acc += A[k, mm, r] * PA[mm, c2]
+                    acc += Rux[k, 0, r] * Kfb[k, 0, c2] + Rux[k, 1, r] * Kfb[k, 1, c2]
+                    P[r, c2] = acc
+            for r in range(NX):
+                for c2 in range(r):
+                    P[r, c2] = P[c2, r]
+        if failed:
             status = 2
             nit = it
             break
-        L = np.linalg.cholesky(K)
-        # predictor (affine) then corrector, same factorisation
+        # --- predictor and corrector solves with the same factorisation ------------------------
         sigma_mu = 0.0
         for phase in range(2):
             if phase == 0:
@@ -436,46 +523,72 @@ def _qp_soft_ipm(H, g, lx, ux, M, lM, uM, q, hs, z, Z, max_iter, tol):
                     rc[i] = t[i] * lam[i] + dta[i] * dla[i] - sigma_mu
             for i in range(m):
                 v[i] = w[i] * rp[i] + rc[i] / t[i]
-            # rhs = -r_d - C'v
-            vr = np.empty(q + p)
-            for i in range(q):
-                vr[i] = v[2 * n + i] - v[2 * n + q + i]
+            # linear terms b = grad L + C'v, slacks eliminated
+            for k in range(N + 1):
+                for r in range(NX):
+                    bx[k, r] = Lx[k, r]
+            for k in range(N):
+                for j in range(NU):
+                    bu[k, j] = Lu[k, j] + v[oUL + 2 * k + j] - v[oUU + 2 * k + j]
+                    bx[k + 1, 3 + j] += v[oXL + 2 * k + j] - v[oXU + 2 * k + j]
             for i in range(p):
-                vr[q + i] = v[o5 + i]
-            MTv = M.T @ vr
-            rx = np.empty(n)
-            for i in range(n):
-                rx[i] = -rd_x[i] - (v[i] - v[n + i] + MTv[i])
-            rs = np.empty(p)
+                kk = rk[i]
+                bs[i] = Ls[i] + v[o5 + i] + v[o6 + i]
+                coef = v[o5 + i] - w[o5 + i] / Sd[i] * bs[i]
+                bx[kk, 0] += rG[i, 0] * coef
+                bx[kk, 1] += rG[i, 1] * coef
+            # backward pass on the linear terms
+            for r in range(NX):
+                pv[r] = bx[N, r]
+            for k in range(N - 1, -1, -1):
+                ru0 = bu[k, 0]
+                ru1 = bu[k, 1]
+                for mm in range(NX):
+                    ru0 += B[k, mm, 0] * pv[mm]
+                    ru1 += B[k, mm, 1] * pv[mm]
+                k0 = -(Rinv[k, 0, 0] * ru0 + Rinv[k, 0, 1] * ru1)
+                k1 = -(Rinv[k, 1, 0] * ru0 + Rinv[k, 1, 1] * ru1)
+                kff[k, 0] = k0
+                kff[k, 1] = k1
+                for r in range(NX):
+                    acc = bx[k, r] + Rux[k, 0, r] * k0 + Rux[k, 1, r] * k1
+                    for mm in range(NX):
+                        acc += A[k, mm, r] * pv[mm]
+                    pn[r] = acc
+                for r in range(NX):
+                    pv[r] = pn[r]
+            # forward rollout of the step (zero defects)
+            for r in range(NX):
+                Dx[0, r] = 0.0
+            for k in range(N):
+                for j in range(NU):
+                    acc = kff[k, j]
+                    for r in range(NX):
+                        acc += Kfb[k, j, r] * Dx[k, r]
+                    Du[k, j] = acc
+                for r in range(NX):
+                    acc = B[k, r, 0] * Du[k, 0] + B[k, r, 1] * Du[k, 1]
+                    for mm in range(NX):
+                        acc += A[k, r, mm] * Dx[k, mm]
+                    Dx[k + 1, r] = acc
             for i in range(p):
-                rs[i] = -rd_s[i] - (v[o5 + i] + v[o6 + i])
-            # eliminate s: rhs_red = rx - Ms' (W5/Sd * rs)
-            tmp = np.empty(q + p)
-            for i in range(q):
-                tmp[i] = 0.0
+                kk = rk[i]
+                Ds[i] = -(bs[i] + w[o5 + i] * (rG[i, 0] * Dx[kk, 0] + rG[i, 1] * Dx[kk, 1])) / Sd[i]
+            # C dy -> dt, dlam
+            for k in range(N):
+                for j in range(NU):
+                    dtv[oUL + 2 * k + j] = rp[oUL + 2 * k + j] + Du[k, j]
+                    dtv[oUU + 2 * k + j] = rp[oUU + 2 * k + j] - Du[k, j]
+                    dtv[oXL + 2 * k + j] = rp[oXL + 2 * k + j] + Dx[k + 1, 3 + j]
+                    dtv[oXU + 2 * k + j] = rp[oXU + 2 * k + j] - Dx[k + 1, 3 + j]
             for i in range(p):
-                tmp[q + i] = w[o5 + i] / Sd[i] * rs[i]
-            corr = M.T @ tmp
-            for i in range(n):
-                rx[i] -= corr[i]
-            dx = _chol_solve(L, rx)
-            Mdx = M @ dx
-            for i in range(p):
-                ds[i] = (rs[i] - w[o5 + i] * Mdx[q + i]) / Sd[i]
-            for i in range(n):
-                Cdy[i] = dx[i]
-                Cdy[n + i] = -dx[i]
-            for i in range(q):
-                Cdy[2 * n + i] = Mdx[i]
-                Cdy[2 * n + q + i] = -Mdx[i]
-            for i in range(p):
-                Cdy[o5 + i] = Mdx[q + i] + ds[i]
-                Cdy[o6 + i] = ds[i]
+                kk = rk[i]
+                dtv[o5 + i] = rp[o5 + i] + rG[i, 0] * Dx[kk, 0] + rG[i, 1] * Dx[kk, 1] + Ds[i]
+                dtv[o6 + i] = rp[o6 + i] + Ds[i]
             for i in range(m):
-                dtv[i] = rp[i] + Cdy[i]
                 dl[i] = -(rc[i] + lam[i] * dtv[i]) / t[i]
             if phase == 0:
-                a_aff = _max_step(t, dtv, lam, dl)
+                a_aff = _step_to_boundary(t, dtv, lam, dl, 1.0)
                 mu_aff = 0.0
                 for i in range(m):
                     mu_aff += (t[i] + a_aff * dtv[i]) * (lam[i] + a_aff * dl[i])
@@ -483,187 +596,132 @@ def _qp_soft_ipm(H, g, lx, ux, M, lM, uM, q, hs, z, Z, max_iter, tol):
                     dla[i] = dl[i]
                 mu_aff /= m
                 sig = (mu_aff / mu) ** 3
-                if sig > 1.0:
-                    sig = 1.0
-                sigma_mu = sig * mu
-        a = min(1.0, 0.995 * _max_step(t, dtv, lam, dl))
-        for i in range(n):
-            x[i] += a * dx[i]
+                sigma_mu = min(sig, 1.0) * mu
+        a = min(1.0, 0.995 * _step_to_boundary(t, dtv, lam, dl, 1e30))
+        for k in range(N):
+            for j in range(NU):
+                du[k, j] += a * Du[k, j]
+        for k in range(N + 1):
+            for r in range(NX):
+                dx[k, r] += a * Dx[k, r]
         for i in range(p):
-            s[i] += a * ds[i]
+            s[i] += a * Ds[i]
         for i in range(m):
-            t[i] += a * dtv[i]
-            lam[i] += a * dl[i]
-            if t[i] < 1e-300:
-                t[i] = 1e-300
-            if lam[i] < 1e-300:
-                lam[i] = 1e-300
-        Mx = M @ x
-        if not np.all(np.isfinite(x)):
+            t[i] = max(t[i] + a * dtv[i], 1e-200)
+            lam[i] = max(lam[i] + a * dl[i], 1e-200)
+        if not np.isfinite(a) or not np.isfinite(du[0, 0]):
             status = 2
             nit = it + 1
             break
-    lam_s = lam[o5:o6].copy()
-    return x, s, lam_s, nit, status
+    return nit, status
 
 
 # ---------------------------------------------------------------------------------------------
-# Gauss-Newton SQP on the condensed multiple-shooting OCP (numba)
+# Gauss-Newton SQP on the multiple-shooting OCP (numba)
 # ---------------------------------------------------------------------------------------------
 @njit(cache=True)
 def _gn_sqp(ref, x0, obs, rad, Xw, Uw, dt, nsub, q_pos, q_term, r_ctrl, z, Z, v_min, v_max, w_max,
-            a_max, al_max, max_iter, tol, margin, qp_max_iter, qp_tol, dbg=False):
+            a_max, al_max, max_iter, tol, qp_max_iter, qp_tol, mu0=1.0, tmin=1e-2, reach_margin=0.05):
     """Fixed-budget full-step Gauss-Newton SQP (acados-style) of the projection OCP.
 
     ``ref [N+1, 2]``, ``x0 [5]``, ``obs [N+1, S, 2]`` obstacle centres per node, ``rad [S]``
-    (0 = unused slot), ``Xw [N+1, 5]`` / ``Uw [N, 2]`` the warm start (modified in place).
-    Each iteration linearises the RK4 intervals, condenses the QP onto the controls
-    (dx_k = c_k + Gamma_k du, with the multiple-shooting defects in c_k), screens the
-    obstacle rows and solves the QP by :func:`_qp_soft_ipm`.
-    Returns (status, iterations, qp_iterations_total) with status 0 = converged
-    (step < tol), 1 = iteration budget reached, 2 = QP failure.
+    (0 = unused slot), ``Xw [N+1, 5]`` / ``Uw [N, 2]`` the warm start (updated in place).
+    Each iteration linearises the RK4 intervals and the clearance rows at the current
+    iterate and takes the full QP step (:func:`_qp_ipm`).  Returns (status, iterations,
+    qp_iterations_total) with status 0 = converged (step inf-norm < tol), 1 = iteration
+    budget reached, 2 = QP failure.
     """
     N = Uw.shape[0]
-    n = NU * N
     S = rad.shape[0]
     Xw[0] = x0
-    Gam = np.zeros((N + 1, NX, n))
-    c = np.zeros((N + 1, NX))
+    A = np.empty((N, NX, NX))
+    B = np.empty((N, NX, NU))
+    dfc = np.empty((N, NX))
     xn = np.empty(NX)
     D = np.empty((NX, NX + NU))
+    wpos = np.empty(N + 1)
+    eref = np.zeros((N + 1, 2))
+    wpos[0] = 0.0
+    for k in range(1, N + 1):
+        wpos[k] = q_pos if k < N else q_term
+    lbu = np.empty((N, NU))
+    ubu = np.empty((N, NU))
+    lbx = np.empty((N, 2))
+    ubx = np.empty((N, 2))
+    # Reach pruning (exact): |p_k| <= D_k = int_0^{t_k} min(v_hi, |v0| + a_max t) dt, so a slot whose
+    # centre is farther than D_k + r from the origin can never be within its clearance at node k.
+    v0a = abs(x0[3])
+    v_hi = max(v_max, v0a)
+    t_sat = (v_hi - v0a) / a_max
+    keep = np.zeros((N + 1, S), dtype=np.bool_)
+    p = 0
+    for k in range(1, N + 1):
+        tk = k * dt
+        if tk <= t_sat:
+            Dk = v0a * tk + 0.5 * a_max * tk * tk
+        else:
+            Dk = v0a * t_sat + 0.5 * a_max * t_sat * t_sat + v_hi * (tk - t_sat)
+        for j in range(S):
+            if rad[j] > 0.0 and math.hypot(obs[k, j, 0], obs[k, j, 1]) < Dk + rad[j] + reach_margin:
+                keep[k, j] = True
+                p += 1
+    rk = np.empty(p, dtype=np.int64)
+    rG = np.empty((p, 2))
+    rh = np.empty(p)
+    du = np.empty((N, NU))
+    dx = np.empty((N + 1, NX))
+    s = np.empty(p)
     status = 1
     iters = 0
     qp_total = 0
-    ncand = N * S
-    Gall = np.empty((ncand, n))
-    hall = np.empty(ncand)
-    rad2_lim = np.empty(S)
-    for j in range(S):
-        rad2_lim[j] = (rad[j] + margin) ** 2 - rad[j] ** 2
     for it in range(max_iter):
         iters = it + 1
-        # --- linearise and condense -----------------------------------------------------
-        for k in range(N + 1):
-            for r in range(NX):
-                c[k, r] = 0.0
-                for j in range(n):
-                    Gam[k, r, j] = 0.0
         for k in range(N):
             _rk4_interval(Xw[k], Uw[k], dt, nsub, xn, D)
             for r in range(NX):
-                acc = xn[r] - Xw[k + 1, r]
+                dfc[k, r] = xn[r] - Xw[k + 1, r]
                 for mm in range(NX):
-                    acc += D[r, mm] * c[k, mm]
-                c[k + 1, r] = acc
-                for j in range(NU * k):
-                    acc = 0.0
-                    for mm in range(NX):
-                        acc += D[r, mm] * Gam[k, mm, j]
-                    Gam[k + 1, r, j] = acc
-                Gam[k + 1, r, NU * k] = D[r, NX]
-                Gam[k + 1, r, NU * k + 1] = D[r, NX + 1]
-        # --- cost: H = sum w Gp'Gp + R I, g = sum w Gp' e + R u ----------------------------
-        P = np.empty((2 * N, n))
-        e = np.empty(2 * N)
+                    A[k, r, mm] = D[r, mm]
+                B[k, r, 0] = D[r, NX]
+                B[k, r, 1] = D[r, NX + 1]
+            lbu[k, 0] = -a_max - Uw[k, 0]
+            ubu[k, 0] = a_max - Uw[k, 0]
+            lbu[k, 1] = -al_max - Uw[k, 1]
+            ubu[k, 1] = al_max - Uw[k, 1]
+            lbx[k, 0] = v_min - Xw[k + 1, 3]
+            ubx[k, 0] = v_max - Xw[k + 1, 3]
+            lbx[k, 1] = -w_max - Xw[k + 1, 4]
+            ubx[k, 1] = w_max - Xw[k + 1, 4]
         for k in range(1, N + 1):
-            wk = q_pos if k < N else q_term
-            sw = math.sqrt(wk)
-            for r in range(2):
-                for j in range(n):
-                    P[2 * (k - 1) + r, j] = sw * Gam[k, r, j]
-                e[2 * (k - 1) + r] = sw * (Xw[k, r] + c[k, r] - ref[k, r])
-        H = P.T @ P
-        g = P.T @ e
-        for k in range(N):
-            for r in range(NU):
-                H[NU * k + r, NU * k + r] += r_ctrl
-                g[NU * k + r] += r_ctrl * Uw[k, r]
-        # --- bounds on du and hard rows on v, omega at nodes 1..N ----------------------------
-        lx = np.empty(n)
-        ux = np.empty(n)
-        for k in range(N):
-            lx[NU * k] = -a_max - Uw[k, 0]
-            ux[NU * k] = a_max - Uw[k, 0]
-            lx[NU * k + 1] = -al_max - Uw[k, 1]
-            ux[NU * k + 1] = al_max - Uw[k, 1]
-        qh = 2 * N
-        Mh = np.empty((qh, n))
-        lM = np.empty(qh)
-        uM = np.empty(qh)
-        for k in range(1, N + 1):
-            i = 2 * (k - 1)
-            for j in range(n):
-                Mh[i, j] = Gam[k, 3, j]
-                Mh[i + 1, j] = Gam[k, 4, j]
-            base_v = Xw[k, 3] + c[k, 3]
-            base_w = Xw[k, 4] + c[k, 4]
-            lM[i] = v_min - base_v
-            uM[i] = v_max - base_v
-            lM[i + 1] = -w_max - base_w
-            uM[i + 1] = w_max - base_w
-        # --- linearised obstacle rows: h + 2 (p - o)'(c + Gp du) ------------------------------
-        cnt = 0
-        use = np.zeros(ncand, dtype=np.bool_)
+            eref[k, 0] = Xw[k, 0] - ref[k, 0]
+            eref[k, 1] = Xw[k, 1] - ref[k, 1]
+        i = 0
         for k in range(1, N + 1):
             for j in range(S):
-                if rad[j] <= 0.0:
+                if not keep[k, j]:
                     continue
                 d0 = Xw[k, 0] - obs[k, j, 0]
                 d1 = Xw[k, 1] - obs[k, j, 1]
-                hb = d0 * d0 + d1 * d1 - rad[j] * rad[j]
-                hall[cnt] = hb + 2.0 * (d0 * c[k, 0] + d1 * c[k, 1])
-                for jj in range(n):
-                    Gall[cnt, jj] = 2.0 * (d0 * Gam[k, 0, jj] + d1 * Gam[k, 1, jj])
-                use[cnt] = hb < rad2_lim[j] or hall[cnt] < rad2_lim[j]
-                cnt += 1
-        # --- QP with screening: re-admit rows whose linearisation the step violates ----------
-        du = np.zeros(n)
-        qp_ok = False
-        for _round in range(8):
-            p = 0
-            for i in range(cnt):
-                if use[i]:
-                    p += 1
-            M = np.empty((qh + p, n))
-            hs = np.empty(p)
-            M[:qh] = Mh
-            r_ = 0
-            for i in range(cnt):
-                if use[i]:
-                    M[qh + r_] = Gall[i]
-                    hs[r_] = hall[i]
-                    r_ += 1
-            du, s_, lam_s, qit, qst = _qp_soft_ipm(H, g, lx, ux, M, lM, uM, qh, hs, z, Z, qp_max_iter, qp_tol)
-            qp_total += qit
-            if dbg:
-                print(it, _round, p, qit, qst)
-            if qst == 2:
-                break
-            qp_ok = True
-            added = False
-            if cnt > 0:
-                lin = Gall[:cnt] @ du
-                for i in range(cnt):
-                    if not use[i] and hall[i] + lin[i] < 0.0:
-                        use[i] = True
-                        added = True
-            if not added:
-                break
-        if not qp_ok:
+                rk[i] = k
+                rG[i, 0] = 2.0 * d0
+                rG[i, 1] = 2.0 * d1
+                rh[i] = d0 * d0 + d1 * d1 - rad[j] * rad[j]
+                i += 1
+        nqp, qst = _qp_ipm(A, B, dfc, wpos, eref, r_ctrl, Uw, lbu, ubu, lbx, ubx, rk, rG, rh, z, Z,
+                           qp_max_iter, qp_tol, du, dx, s, mu0, tmin)
+        qp_total += nqp
+        if qst == 2:
             status = 2
             break
-        # --- full step ------------------------------------------------------------------
         step = 0.0
         for k in range(N):
             for r in range(NU):
-                Uw[k, r] += du[NU * k + r]
-                step = max(step, abs(du[NU * k + r]))
+                Uw[k, r] += du[k, r]
+                step = max(step, abs(du[k, r]))
         for k in range(1, N + 1):
-            dxk = Gam[k] @ du
             for r in range(NX):
-                d_ = c[k, r] + dxk[r]
-                Xw[k, r] += d_
-                step = max(step, abs(d_))
+                Xw[k, r] += dx[k, r]
+                step = max(step, abs(dx[k, r]))
         if step < tol:
             status = 0
             break
@@ -854,8 +912,8 @@ class _CasadiNLP:
             opts = {"qpsol": "osqp", "hess_lag": hess, "max_iter": cfg.max_sqp_iters, "tol_pr": cfg.sqp_tol,
                     "tol_du": cfg.sqp_tol, "print_header": False, "print_iteration": False,
                     "print_status": False, "print_time": False, "error_on_fail": False,
-                    "qpsol_options": {"osqp": {"verbose": False, "eps_abs": 1e-5, "eps_rel": 1e-5,
-                                               "max_iter": 4000, "polish": True},
+                    "qpsol_options": {"osqp": {"verbose": False, "eps_abs": 1e-3, "eps_rel": 1e-3,
+                                               "max_iter": 4000, "polish": False},
                                       "error_on_fail": False, "print_time": False}}
             self.solver = ca.nlpsol("proj_sqp", "sqpmethod", nlp, opts)
         else:  # pragma: no cover - validated by the config
@@ -942,19 +1000,27 @@ class FeasibilityProjection:
         return np.maximum(0.0, rad[None, :] ** 2 - d2) * (rad[None, :] > 0)
 
     # -- main entry -------------------------------------------------------------------------
-    def solve(self, reference_xy, v0: float, w0: float, pedestrians_ego=None, static_cells_ego=None
-              ) -> ProjectionResult:
+    def solve(self, reference_xy, v0: float, w0: float, pedestrians_ego=None, static_cells_ego=None,
+              pedestrian_mask=None) -> ProjectionResult:
         """Project a candidate (ego frame, ``[32, 2]``; index 0 is replaced by the origin).
 
         ``v0, w0``: carried-over speed and yaw rate (x0 = (0, 0, 0, v0, w0), hard);
-        ``pedestrians_ego [M, 4]`` (x, y, vx, vy), nearest 10 used; ``static_cells_ego [K, 2]``
-        (e.g. from :func:`nearest_static_cells`), nearest 20 used.
+        ``pedestrians_ego [M, 4]`` (x, y, vx, vy), nearest 10 used (every row is a pedestrian:
+        pass ``pedestrian_mask [M]`` for zero-padded arrays such as
+        ``Observation.ego_pedestrians()``); ``static_cells_ego [K, 2]`` (e.g. from
+        :func:`nearest_static_cells`), nearest 20 used.
         """
         cfg = self.config
         ref = self._check_reference(reference_xy)
         for name, val in (("v0", v0), ("w0", w0)):
             if not np.isfinite(val):
                 raise ValueError(f"{name} must be finite, got {val!r}")
+        if pedestrian_mask is not None:
+            peds = _as_rows(pedestrians_ego, 4, "pedestrians_ego")
+            mask = np.asarray(pedestrian_mask, dtype=bool).reshape(-1)
+            if mask.shape[0] != peds.shape[0]:
+                raise ValueError(f"pedestrian_mask: expected {peds.shape[0]} entries, got {mask.shape[0]}")
+            pedestrians_ego = peds[mask]
         t_start = time.perf_counter()
         obs, rad = obstacle_tracks(pedestrians_ego, static_cells_ego, cfg)
         x0 = np.array([0.0, 0.0, 0.0, float(v0), float(w0)])
@@ -967,8 +1033,7 @@ class FeasibilityProjection:
             code, iters, _ = _gn_sqp(ref, x0, obs, rad, Xw, Uw, cfg.dt, cfg.rk4_steps, cfg.q_pos,
                                      cfg.q_terminal, cfg.r_control, cfg.slack_l1, cfg.slack_l2, cfg.v_min,
                                      cfg.v_max, cfg.omega_max, cfg.accel_max, cfg.alpha_max,
-                                     cfg.max_sqp_iters, cfg.sqp_tol, cfg.screen_margin, cfg.qp_max_iters,
-                                     cfg.qp_tol)
+                                     cfg.max_sqp_iters, cfg.sqp_tol, cfg.qp_max_iters, cfg.qp_tol)
             status = {0: "converged", 1: "max_iter", 2: "qp_failure"}[int(code)]
             solver_ok = code in (0, 1)
             U = np.clip(Uw, [-cfg.accel_max, -cfg.alpha_max], [cfg.accel_max, cfg.alpha_max])

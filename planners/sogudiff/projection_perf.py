@@ -1,9 +1,9 @@
 """Solve-time distribution of the feasibility projection per solver variant.
 
-Run: ``python -m planners.sogudiff.projection_perf [--calls 60] [--seed 0]``.
+Run: ``python -m planners.sogudiff.projection_perf [--calls 60] [--seed 0] [--variants gn_sqp ipopt]``.
 
 Every problem uses all 30 obstacle slots (10 pedestrians, 20 static map cells) with
-2-3 pedestrians crossing the reference, so that 2-3 clearance constraints are active
+2-3 pedestrians beside the reference, so that 1-3 clearance constraints are active
 at the solution.  Each variant solves the same problems in the same order, from the
 candidate warm start (the projection keeps no state between calls, as in the paper).
 The objective gap is (J_variant - J_ipopt) / |J_ipopt| with J evaluated by
@@ -31,16 +31,17 @@ import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from planners.sogudiff.projection import FeasibilityProjection, ProjectionConfig, SOLVERS  # noqa: E402
+from planners.sogudiff.projection import FeasibilityProjection, ProjectionConfig  # noqa: E402
 
 
 def make_problem(rng: np.random.Generator, config: ProjectionConfig = ProjectionConfig(), n_cross: int = None):
     """A random projection problem: (reference [32, 2], v0, w0, pedestrians [10, 4], static cells [20, 2]).
 
     The reference is a constant-curvature arc at 0.6-1.0 m/s with 1 cm noise;
-    ``n_cross`` (2 or 3 when None) pedestrians are timed to stand on the reference at
-    distinct nodes, the others walk 3-6 m away; the 20 static cells form a wall 1.2-1.6 m
-    to one side of the path.
+    ``n_cross`` (2 or 3 when None) pedestrians, standing or walking along the path at
+    0.2-0.5 m/s, are 0.15-0.45 m beside the reference at distinct nodes >= 20 (t >= 1 s),
+    so the projection has to bend the path; the others walk 3-6 m away; the 20 static
+    cells form a wall 1.2-1.6 m to one side of the path.
     """
     N, dt = config.horizon_intervals, config.dt
     t = np.arange(N + 1) * dt
@@ -56,17 +57,20 @@ def make_problem(rng: np.random.Generator, config: ProjectionConfig = Projection
     w0 = float(kappa * speed + rng.normal(0, 0.1))
     n_cross = int(rng.integers(2, 4)) if n_cross is None else n_cross
     peds = np.zeros((config.num_pedestrian_slots, 4))
-    nodes = rng.choice(np.arange(12, N), size=n_cross, replace=False)
+    nodes = rng.choice(np.arange(20, N + 1), size=n_cross, replace=False)
     for i, k in enumerate(nodes):
-        sp = rng.uniform(0.0, 1.2)
-        ang = rng.uniform(-math.pi, math.pi)
-        vel = sp * np.array([math.cos(ang), math.sin(ang)])
-        meet = ref[k] + rng.uniform(-0.25, 0.25, size=2)
-        p0 = meet - vel * t[k]
-        if np.hypot(*p0) < 0.8:  # keep the start clear of the robot
-            p0 = meet
-            vel = 0.0 * vel
-        peds[i, :2], peds[i, 2:] = p0, vel
+        k = int(k)
+        tang = ref[min(k + 1, N)] - ref[k - 1]
+        tang /= max(np.hypot(*tang), 1e-9)
+        nrm = np.array([-tang[1], tang[0]])
+        # standing, or walking roughly along the path (being overtaken) at 0.2-0.5 m/s
+        if rng.random() < 0.5:
+            vel = np.zeros(2)
+        else:
+            ang = math.atan2(tang[1], tang[0]) + rng.uniform(-math.pi / 4, math.pi / 4)
+            vel = rng.uniform(0.2, 0.5) * np.array([math.cos(ang), math.sin(ang)])
+        meet = ref[k] + rng.choice([-1.0, 1.0]) * rng.uniform(0.15, 0.45) * nrm
+        peds[i, :2], peds[i, 2:] = meet - t[k] * vel, vel
     for i in range(n_cross, config.num_pedestrian_slots):
         ang = rng.uniform(-math.pi, math.pi)
         rad = rng.uniform(3.0, 6.0)
@@ -88,59 +92,90 @@ def _percentiles(x):
     return float(np.median(x)), float(np.percentile(x, 90)), float(np.max(x))
 
 
-def run(calls: int = 60, seed: int = 0, solvers=SOLVERS, warmup: int = 3):
-    """Time every solver variant on the same problems; returns {solver: summary dict}."""
+#: Variants timed by default: label -> config.  gn_sqp is the default solver (the paper's 5-iteration
+#: budget); gn_sqp_20 shows what a larger budget buys; ipopt is the converged reference; sqpmethod is
+#: CasADi's own SQP with OSQP and the Gauss-Newton Hessian (5 iterations).
+VARIANTS = {
+    "gn_sqp": ProjectionConfig(solver="gn_sqp"),
+    "gn_sqp_20": ProjectionConfig(solver="gn_sqp", max_sqp_iters=20),
+    "ipopt": ProjectionConfig(solver="ipopt"),
+    "sqpmethod": ProjectionConfig(solver="sqpmethod"),
+}
+
+
+def _active_count(res, prob, clearance=0.65):
+    """Obstacle slots within 1 mm of the clearance at some node >= 1 (active clearance constraints)."""
+    _, _, _, peds, cells = prob
+    k = np.arange(res.states.shape[0])[None, :, None] * 0.05
+    pts = np.concatenate([peds[:, None, :2] + k * peds[:, None, 2:], np.repeat(cells[:, None, :], k.shape[1], 1)])
+    d = np.hypot(res.states[None, 1:, 0] - pts[:, 1:, 0], res.states[None, 1:, 1] - pts[:, 1:, 1])
+    return int(np.sum(np.min(d, axis=1) < clearance + 1e-3))
+
+
+def run(calls: int = 60, seed: int = 0, variants=None, warmup: int = 3, slow_calls: int = 20, repeat: int = 1):
+    """Time every variant on the same problems; returns {label: summary dict}.
+
+    The CasADi variants (ipopt, sqpmethod: hundreds of ms per call) are timed on the first
+    ``slow_calls`` problems only; the objective gaps use IPOPT on every problem.  With
+    ``repeat > 1`` each problem is solved that many times and the fastest time is kept (an
+    estimate of the uncontended time on a shared machine; the solves are deterministic).
+    """
+    variants = VARIANTS if variants is None else variants
     rng = np.random.default_rng(seed)
     problems = [make_problem(rng) for _ in range(calls)]
     ref_proj = FeasibilityProjection(ProjectionConfig(solver="ipopt"))
-    ref_obj = []
-    for prob in problems:
-        ref_obj.append(ref_proj.solve(*prob).objective)
-    ref_obj = np.array(ref_obj)
+    ref_res = [ref_proj.solve(*prob) for prob in problems]
+    ref_obj = np.array([r.objective for r in ref_res])
     out = {}
-    for name in solvers:
+    for name, cfg in variants.items():
         t0 = time.perf_counter()
-        proj = FeasibilityProjection(ProjectionConfig(solver=name))
+        proj = FeasibilityProjection(cfg)
         for prob in problems[:warmup]:  # jit / first-call costs
             proj.solve(*prob)
         build_s = time.perf_counter() - t0
-        ms, gaps, acc, iters, active, pens = [], [], [], [], [], []
-        for prob, jref in zip(problems, ref_obj):
+        n = calls if cfg.solver == "gn_sqp" else min(calls, slow_calls)
+        ms, gaps, acc, iters, active, agree = [], [], [], [], [], []
+        for prob, jref, rref in zip(problems[:n], ref_obj, ref_res):
             res = proj.solve(*prob)
-            ms.append(res.solve_ms)
+            best = res.solve_ms
+            for _ in range(repeat - 1 if cfg.solver == "gn_sqp" else 0):
+                best = min(best, proj.solve(*prob).solve_ms)
+            ms.append(best)
             gaps.append((res.objective - jref) / abs(jref))
             acc.append(res.accepted)
+            agree.append(res.accepted == rref.accepted)
             iters.append(res.iterations)
-            pens.append(res.max_penetration)
-            ref_xy, _, _, peds, cells = prob
-            pts = np.concatenate([peds[:, None, :2] + np.arange(32)[None, :, None] * 0.05 * peds[:, None, 2:],
-                                  np.repeat(cells[:, None, :], 32, axis=1)])
-            d = np.hypot(res.states[None, 1:, 0] - pts[:, 1:, 0], res.states[None, 1:, 1] - pts[:, 1:, 1])
-            active.append(int(np.sum(np.min(d, axis=1) < 0.65 + 1e-3)))
+            active.append(_active_count(res, prob))
         med, p90, mx = _percentiles(ms)
         g = np.array(gaps)
         out[name] = dict(median_ms=med, p90_ms=p90, max_ms=mx, build_s=build_s, accepted=int(np.sum(acc)),
-                         calls=calls, gap_median=float(np.median(g)), gap_max=float(np.max(g)),
-                         iters_median=float(np.median(iters)), active_median=float(np.median(active)),
-                         pen_max=float(np.max(pens)))
+                         calls=n, agree=int(np.sum(agree)), gap_median=float(np.median(g)),
+                         gap_p90=float(np.percentile(g, 90)), gap_max=float(np.max(g)),
+                         iters_median=float(np.median(iters)), active_median=float(np.median(active)))
     return out
 
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--calls", type=int, default=60)
+    ap.add_argument("--slow-calls", type=int, default=20, help="problems timed for the CasADi variants")
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--solvers", nargs="*", default=list(SOLVERS), choices=list(SOLVERS))
+    ap.add_argument("--repeat", type=int, default=1, help="gn_sqp variants: keep the fastest of this many solves")
+    ap.add_argument("--variants", nargs="*", default=list(VARIANTS), choices=list(VARIANTS))
     args = ap.parse_args(argv)
-    res = run(args.calls, args.seed, args.solvers)
-    print(f"projection solve time, {args.calls} problems, 30 slots used, 2-3 crossing pedestrians, "
-          f"threads={os.environ.get('OPENBLAS_NUM_THREADS')}")
-    print(f"{'solver':<10} {'median ms':>9} {'p90 ms':>7} {'max ms':>7} {'build+warmup s':>14} {'accepted':>9} "
-          f"{'iters':>5} {'active':>6} {'gap median':>11} {'gap max':>9} {'pen max':>8}")
+    res = run(args.calls, args.seed, {k: VARIANTS[k] for k in args.variants}, slow_calls=args.slow_calls,
+              repeat=max(1, args.repeat))
+    print(f"projection solve time per call (ms, single thread, Python prep included, fastest of "
+          f"{max(1, args.repeat)} for gn_sqp), seed {args.seed}; "
+          f"30 obstacle slots used, 2-3 pedestrians beside the reference")
+    print(f"{'variant':<10} {'median':>7} {'p90':>7} {'max':>7} {'build+warm s':>12} {'calls':>5} "
+          f"{'accepted':>8} {'=ipopt':>6} {'iters':>5} {'active':>6} {'gap med':>9} {'gap p90':>9} {'gap max':>9}")
     for name, r in res.items():
-        print(f"{name:<10} {r['median_ms']:9.2f} {r['p90_ms']:7.2f} {r['max_ms']:7.2f} {r['build_s']:14.2f} "
-              f"{r['accepted']:>4}/{r['calls']:<4} {r['iters_median']:5.0f} {r['active_median']:6.0f} "
-              f"{r['gap_median']:11.2e} {r['gap_max']:9.2e} {r['pen_max']:8.3f}")
+        print(f"{name:<10} {r['median_ms']:7.2f} {r['p90_ms']:7.2f} {r['max_ms']:7.2f} {r['build_s']:12.2f} "
+              f"{r['calls']:5d} {r['accepted']:8d} {r['agree']:6d} {r['iters_median']:5.0f} "
+              f"{r['active_median']:6.0f} {r['gap_median']:9.1e} {r['gap_p90']:9.1e} {r['gap_max']:9.1e}")
+    print("gap = (J - J_ipopt) / |J_ipopt| (J of eq. 3 on the rolled-out trajectory); '=ipopt': same accept/reject "
+          "decision as the converged IPOPT reference; active: slots within 1 mm of the 0.65 m clearance")
 
 
 if __name__ == "__main__":

@@ -1,0 +1,587 @@
+"""Fast guided sampling: the inference API for the SoGuDiff planner (paper Sec. IV-B, eq. (2)).
+
+:class:`GuidedSampler` turns a batch of ego-frame scenes and styles into ``N`` candidate trajectories
+per scene.  One call runs, for ``B`` scenes::
+
+    encode tokens for B x V conditioning variants, cross-attention K/V      (once)
+    x ~ N(0, I)  [B*N, 2, 32]
+    for each of the 20 DDIM steps (95, 90, ..., 0):
+        eps_v = eps_theta(x, k, variant v)   all V variants in one batched pass
+        eps_hat = sum_v coef_v eps_v           (eq. (2), guidance.guidance_coefficients)
+        x = c_x[k] x + c_eps[k] eps_hat        (DDIM, eta = 0)
+
+The whole loop is one :class:`SamplerGraph` module, with everything that depends only on the
+diffusion step (time MLP, per-block modulation, DDIM coefficients) baked in as constants.  Backends:
+
+* ``torch``: the module in eager mode (``torch.inference_mode``);
+* ``onnx``: the same module exported once per (batch size, variant set) to ONE ONNX graph (the 20
+  steps unrolled, CFG inside) and run by onnxruntime, so Python and dispatch overhead is paid once
+  per call.  The test suite checks it against the torch backend.
+
+The conditioning-free prefix of the U-Net runs once per candidate instead of once per candidate and
+variant, and the unconditional variant is skipped when its coefficient ``1 - w_s`` is zero (w_s = 1),
+which leaves the result unchanged.
+"""
+
+from __future__ import annotations
+
+import io
+import threading
+import warnings
+from contextlib import contextmanager
+from typing import Optional, Sequence, Union
+
+import numpy as np
+import torch
+from torch import nn
+
+from planners.sogudiff.dataset import validate_cond
+from planners.sogudiff.diffusion import ddim_coefficients
+from planners.sogudiff.guidance import (VARIANTS, check_mode, guidance_coefficients, used_variants,
+                                        validate_styles)
+from planners.sogudiff.model import SoGuDiffCheckpoint, SoGuDiffModel, load_checkpoint
+
+BACKENDS = ("fused", "torch", "onnx")
+ONNX_OPSET = 18
+_INPUTS = ("start", "goal", "obstacles", "obstacle_mask", "map", "has_map", "style", "coef", "noise")
+
+
+class SamplerGraph(nn.Module):
+    """The complete guided DDIM sampler for fixed (B, N, variants, steps) as one module.
+
+    ``forward(start, goal, obstacles, obstacle_mask, map, has_map, style, coef, noise)`` with
+    normalised conditioning ``[B, ...]``, ``style [B, 4]``, ``coef [B, V]`` (guidance coefficients of
+    the chosen variants) and ``noise [B*N, 2, 32]``; returns the normalised samples ``[B, N, 2, 32]``.
+    """
+
+    def __init__(self, model: SoGuDiffModel, variant_ids: Sequence[int], mode: str, batch: int,
+                 num_samples: int, timesteps: np.ndarray, c_x: np.ndarray, c_eps: np.ndarray):
+        super().__init__()
+        self.model = model
+        variants = [VARIANTS[mode][i] for i in variant_ids]
+        self.b, self.v, self.n = int(batch), len(variants), int(num_samples)
+        scene_keep = torch.tensor([v.scene for v in variants], dtype=torch.bool)
+        style_keep = torch.tensor([v.style for v in variants], dtype=torch.bool)
+        self.register_buffer("scene_keep", scene_keep.repeat(self.b), persistent=False)
+        self.register_buffer("style_keep", style_keep.repeat(self.b, 1), persistent=False)
+        self.register_buffer("index", torch.arange(self.b).repeat_interleave(self.v), persistent=False)
+        self.c_x = [float(c) for c in c_x]
+        self.c_eps = [float(c) for c in c_eps]
+        device = next(model.parameters()).device
+        with torch.no_grad():
+            self.time_terms = [model.unet.time_cache(torch.tensor([int(t)], device=device)) for t in timesteps]
+
+    def forward(self, start, goal, obstacles, obstacle_mask, map, has_map, style, coef, noise):
+        b, v, n = self.b, self.v, self.n
+        cond = {"start": start, "goal": goal, "obstacles": obstacles, "obstacle_mask": obstacle_mask,
+                "map": map, "has_map": has_map}
+        kv, bias = self.model.context_cache(cond, style[self.index], self.scene_keep, self.style_keep, self.index)
+        coef = coef.reshape(b, v, 1, 1, 1)
+        x = noise
+        for terms, c_x, c_eps in zip(self.time_terms, self.c_x, self.c_eps):
+            eps = self.model.unet(x, terms, kv, bias, variants=v, group=n)
+            eps_hat = (eps.reshape(b, v, n, 2, -1) * coef).sum(1).reshape(b * n, 2, -1)
+            x = c_x * x + c_eps * eps_hat
+        return x.reshape(b, n, 2, -1)
+
+
+@contextmanager
+def torch_threads(n: int):
+    """Run with ``n`` intra-op threads, restoring the previous setting afterwards."""
+    old = torch.get_num_threads()
+    if n != old:
+        torch.set_num_threads(n)
+    try:
+        yield
+    finally:
+        if n != old:
+            torch.set_num_threads(old)
+
+
+def export_onnx(graph: SamplerGraph, example: dict) -> bytes:
+    """Trace ``graph`` (20 unrolled steps) to an ONNX model (bytes)."""
+    args = tuple(torch.from_numpy(example[k]) for k in _INPUTS)
+    buf = io.BytesIO()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the TorchScript exporter's deprecation notice and tracer hints
+        with torch.no_grad():
+            torch.onnx.export(graph, args, buf, input_names=list(_INPUTS), output_names=["samples"],
+                              opset_version=ONNX_OPSET, dynamo=False, do_constant_folding=True)
+    return buf.getvalue()
+
+
+class _OnnxRunner:
+    def __init__(self, onnx_bytes: bytes, threads: int):
+        import onnxruntime as ort
+
+        so = ort.SessionOptions()
+        so.intra_op_num_threads = int(threads)
+        so.inter_op_num_threads = 1
+        so.execution_mode = ort.ExecutionMode.ORT_SEQUENTIAL
+        so.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
+        so.log_severity_level = 3
+        self.session = ort.InferenceSession(onnx_bytes, so, providers=["CPUExecutionProvider"])
+        self.names = [i.name for i in self.session.get_inputs()]
+
+    def __call__(self, feeds: dict) -> np.ndarray:
+        return self.session.run(None, {k: feeds[k] for k in self.names})[0]
+
+
+class GuidedSampler:
+    """N guided candidate trajectories per scene (the planner's diffusion stage).
+
+    ``checkpoint``: a path or a loaded :class:`~planners.sogudiff.model.SoGuDiffCheckpoint`.
+    ``mode``: ``per_axis`` (eq. (2), 6 variants) or ``joint`` (3 variants); a joint-trained checkpoint
+    only supports ``joint``.  ``style_weight``: w (scalar or one per axis, default 5), normalised
+    over the active axes when ``normalize_weights``; ``scene_weight``: w_s (default 1).
+    ``threads``: intra-op threads of the backend.  ``backend``: ``onnx`` (onnxruntime, default) or
+    ``torch`` (eager); ``device`` applies to the torch backend only.
+    """
+
+    def __init__(self, checkpoint: Union[str, "object", SoGuDiffCheckpoint], num_samples: int = 5,
+                 ddim_steps: int = 20, mode: str = "per_axis", style_weight=5.0, scene_weight: float = 1.0,
+                 normalize_weights: bool = True, threads: int = 2, backend: str = "fused", device: str = "cpu"):
+        if backend not in BACKENDS:
+            raise ValueError(f"backend = {backend!r}; allowed: {list(BACKENDS)}")
+        if int(num_samples) < 1:
+            raise ValueError(f"num_samples = {num_samples!r}; allowed: an integer >= 1")
+        if int(threads) < 1:
+            raise ValueError(f"threads = {threads!r}; allowed: an integer >= 1")
+        if backend != "torch" and str(device) != "cpu":
+            raise ValueError(f"device = {device!r} with backend={backend!r}; only backend='torch' runs on {device!r}")
+        self.checkpoint = checkpoint if isinstance(checkpoint, SoGuDiffCheckpoint) else load_checkpoint(checkpoint)
+        check_mode(mode, self.checkpoint.cfg_mode, source=f"checkpoint {self.checkpoint.path or '(in memory)'}")
+        self.mode, self.backend, self.device = mode, backend, torch.device(device)
+        self.num_samples, self.threads = int(num_samples), int(threads)
+        self.ddim_steps = int(ddim_steps)
+        self.timesteps, self.c_x, self.c_eps = ddim_coefficients(self.checkpoint.alphas_cumprod, self.ddim_steps)
+        # validate the guidance settings once (raises on bad values)
+        guidance_coefficients(mode, np.zeros((1, 4)), scene_weight, style_weight, normalize_weights)
+        self.style_weight, self.scene_weight = style_weight, float(scene_weight)
+        self.normalize_weights = bool(normalize_weights)
+        self.model = self.checkpoint.model
+        if backend == "torch":
+            self.model = self.model.to(self.device)
+        self.model.eval()
+        self._runners: dict = {}
+        self._lock = threading.Lock()
+        if backend == "fused":
+            self._packed = FusedUNet(self.model)
+            self._fused_time_terms = self._packed.time_terms(self.timesteps)
+
+    # -- settings -----------------------------------------------------------------------------------
+    def set_weights(self, style_weight=None, scene_weight: Optional[float] = None,
+                    normalize_weights: Optional[bool] = None) -> None:
+        """Change the guidance weights at runtime (no re-export needed unless w_s moves to/from 1)."""
+        sw = self.style_weight if style_weight is None else style_weight
+        ss = self.scene_weight if scene_weight is None else float(scene_weight)
+        nw = self.normalize_weights if normalize_weights is None else bool(normalize_weights)
+        guidance_coefficients(self.mode, np.zeros((1, 4)), ss, sw, nw)
+        self.style_weight, self.scene_weight, self.normalize_weights = sw, ss, nw
+
+    def coefficients(self, style: np.ndarray) -> np.ndarray:
+        """Guidance coefficients ``[B, V]`` of eq. (2) for validated styles ``[B, 4]``."""
+        return guidance_coefficients(self.mode, style, self.scene_weight, self.style_weight, self.normalize_weights)
+
+    # -- sampling -----------------------------------------------------------------------------------
+    def _noise(self, batch: int, seed) -> np.ndarray:
+        """Initial noise ``[B*N, 2, 32]``: scene b uses ``default_rng(seed[b])`` for a sequence of seeds,
+        or ``default_rng([seed, b])`` for one integer seed (so a scene's samples do not depend on B)."""
+        if np.ndim(seed) == 0:
+            seeds = [[int(seed), b] for b in range(batch)]
+        else:
+            seeds = list(seed)
+            if len(seeds) != batch:
+                raise ValueError(f"seed: expected one integer or {batch} integers (one per scene), got {len(seeds)}")
+        out = [np.random.default_rng(s).standard_normal((self.num_samples, 2, self.model.cfg.horizon)) for s in seeds]
+        return np.concatenate(out).astype(np.float32)
+
+    def _runner(self, batch: int, variant_ids: tuple, feeds: dict):
+        key = (batch, variant_ids)
+        with self._lock:
+            runner = self._runners.get(key)
+            if runner is None:
+                graph = SamplerGraph(self.model, variant_ids, self.mode, batch, self.num_samples, self.timesteps,
+                                     self.c_x, self.c_eps)
+                if self.backend == "onnx":
+                    runner = _OnnxRunner(export_onnx(graph, feeds), self.threads)
+                elif self.backend == "fused":
+                    runner = _FusedRunner(graph, self._packed, self._fused_time_terms, self.threads)
+                else:
+                    runner = _TorchRunner(graph, self.threads, self.device)
+                self._runners[key] = runner
+        return runner
+
+    def prepare(self, cond: dict, style, seed) -> dict:
+        """Validated, normalised inputs of one call (numpy), incl. ``coef`` and ``noise``."""
+        b = validate_cond(cond)
+        style = validate_styles(style, b)
+        coef = self.coefficients(style)
+        used = tuple(int(i) for i in used_variants(coef))
+        feeds = self.checkpoint.norm_stats.normalize_cond(cond)
+        feeds.update(style=style.astype(np.float32), coef=coef[:, list(used)].astype(np.float32),
+                     noise=self._noise(b, seed))
+        return {"feeds": feeds, "batch": b, "variants": used}
+
+    def sample(self, cond: dict, style, seed=0) -> np.ndarray:
+        """Trajectories ``[B, N, 32, 2]`` (ego frame, metres) for ``B`` scenes.
+
+        ``cond``: batched numpy arrays ``start [B,2]``, ``goal [B,2]``, ``obstacles [B,10,4]``,
+        ``obstacle_mask [B,10]``, ``map [B,50,50]``, ``has_map [B]`` (ego frame, unnormalised);
+        ``style [B,4]`` (or one [4] vector for B = 1) in [-1, 1]; ``seed``: an int, or one seed per
+        scene (anything ``numpy.random.default_rng`` accepts; an int seed s gives scene b the seed
+        ``[s, b]``).
+        """
+        p = self.prepare(cond, style, seed)
+        runner = self._runner(p["batch"], p["variants"], p["feeds"])
+        x = runner(p["feeds"])
+        return self.checkpoint.norm_stats.denormalize_traj(x)
+
+
+
+# ----------------------------------------------------------------------------------------------
+# Fused CPU runtime (numba): the whole guided DDIM loop in one compiled call
+# ----------------------------------------------------------------------------------------------
+_OP_PUSH, _OP_RES, _OP_ATTN, _OP_DOWN, _OP_UP = 0, 1, 2, 3, 4
+_NONE = -1
+
+
+class FusedUNet:
+    """The denoiser's weights and layer plan packed for :func:`_fused_sample` (numba).
+
+    Supports the lean configurations (``norm = layer``, ``skip_style = level`` with ``skip_merge =
+    add``, cross-attention only: no self-attention, feed-forward or projections), i.e. the shipped
+    ``default`` config; anything else raises and should use ``backend="torch"``.
+    """
+
+    def __init__(self, model: SoGuDiffModel):
+        cfg = model.cfg
+        unsupported = [k for k, ok in (("norm", cfg.norm == "layer"), ("skip_style", cfg.skip_style == "level"),
+                                       ("skip_merge", cfg.skip_merge == "add"),
+                                       ("self_attention", not cfg.self_attention),
+                                       ("feed_forward", not cfg.feed_forward),
+                                       ("transformer_proj", not cfg.transformer_proj)) if not ok]
+        if unsupported:
+            raise ValueError(f"backend='fused' does not support this model config ({', '.join(f'{k}={getattr(cfg, k)!r}' for k in unsupported)}); "
+                             f"use backend='torch' (or 'onnx')")
+        self.cfg = cfg
+        unet = model.unet
+        self._arrays: list[np.ndarray] = []
+        self.film = cfg.time_modulation == "film"
+
+        def add(t, transpose=False) -> int:
+            if t is None:
+                return _NONE
+            a = t.detach().cpu().float().numpy()
+            a = a.T if transpose else a
+            a = np.ascontiguousarray(a.reshape(a.shape[0], -1) if a.ndim > 1 else a.reshape(1, -1))
+            self._arrays.append(a)
+            return len(self._arrays) - 1
+
+        def conv(mod) -> tuple[int, int]:
+            return add(mod.weight), add(mod.bias)
+
+        plan = []
+        self.res_modules = []
+        for kind, idx, flags in unet.plan:
+            row = [_NONE] * 16
+            if kind == "push":
+                row[0] = _OP_PUSH
+            elif kind == "res":
+                blk = unet.layers[idx]
+                n1 = blk.norm1.norm
+                n2 = blk.norm2.norm
+                sc = conv(blk.shortcut) if blk.shortcut is not None else (_NONE, _NONE)
+                row[:11] = [_OP_RES, add(n1.weight), add(n1.bias), *conv(blk.conv1),
+                            add(n2.weight) if n2.elementwise_affine else _NONE,
+                            add(n2.bias) if n2.elementwise_affine else _NONE, *conv(blk.conv2), *sc]
+                row[13:16] = [len(self.res_modules), 1 if flags.get("skip") == "add" else 0, blk.conv1.k]
+                self.res_modules.append(blk)
+            elif kind == "attn":
+                blk = unet.layers[idx]
+                ca = blk.cross_attn
+                row[:7] = [_OP_ATTN, add(blk.norm_ca.weight), add(blk.norm_ca.bias), add(ca.q.weight, True),
+                           add(ca.out.weight, True), add(ca.out.bias), ca.heads]
+            elif kind == "down":
+                row[:3] = [_OP_DOWN, *conv(unet.layers[idx])]
+            elif kind == "up":
+                row[:3] = [_OP_UP, *(conv(unet.layers[idx]) if idx is not None else (_NONE, _NONE))]
+            plan.append(row)
+        self.plan = np.asarray(plan, dtype=np.int64)
+        self.io = np.array([*conv(unet.conv_in), add(unet.norm_out.norm.weight), add(unet.norm_out.norm.bias),
+                            *conv(unet.conv_out), cfg.kernel_size], dtype=np.int64)
+        self.first_attention = int(unet.first_attention)
+        offsets = np.cumsum([0] + [a.size for a in self._arrays])
+        self.flat = np.concatenate([a.ravel() for a in self._arrays]).astype(np.float32)
+        self.table = np.array([[offsets[i], a.shape[0], a.shape[1]] for i, a in enumerate(self._arrays)], dtype=np.int64)
+        self.c_max = max(cfg.channels)
+        self.unet = unet
+
+    def time_terms(self, timesteps: np.ndarray) -> np.ndarray:
+        """``[steps, n_res, 2, c_max]``: per step and residual block (1 + scale, shift) for FiLM or (bias, 0)."""
+        out = np.zeros((len(timesteps), len(self.res_modules), 2, self.c_max), dtype=np.float32)
+        with torch.no_grad():
+            for j, t in enumerate(timesteps):
+                device = next(self.unet.parameters()).device
+                terms = self.unet.time_cache(torch.tensor([int(t)], device=device))
+                for r, tt in enumerate(terms):
+                    for q, a in enumerate(tt):
+                        v = a.reshape(-1).cpu().numpy()
+                        out[j, r, q, :v.shape[0]] = v
+        return out
+
+
+def _njit(fn):
+    import numba
+
+    return numba.njit(cache=True, fastmath=True, nogil=True)(fn)
+
+
+def _build_kernels():
+    """Compile (or load from numba's cache) the fused kernels; returns the sampling entry point."""
+
+    @_njit
+    def weight(flat, table, i):
+        off, r, c = table[i, 0], table[i, 1], table[i, 2]
+        return flat[off:off + r * c].reshape((r, c))
+
+    @_njit
+    def norm_act(x, g, b, scale, shift, act, eps):
+        """LayerNorm over channels of ``x [M, L, C]`` (+ affine g/b) (+ FiLM scale/shift) (+ SiLU)."""
+        m_, l_, c_ = x.shape
+        out = np.empty_like(x)
+        inv_c = 1.0 / c_
+        for m in range(m_):
+            for t in range(l_):
+                row = x[m, t]
+                mean = 0.0
+                for c in range(c_):
+                    mean += row[c]
+                mean *= inv_c
+                var = 0.0
+                for c in range(c_):
+                    d = row[c] - mean
+                    var += d * d
+                inv = 1.0 / np.sqrt(var * inv_c + eps)
+                for c in range(c_):
+                    y = (row[c] - mean) * inv
+                    if g.size > 0:
+                        y = y * g[0, c] + b[0, c]
+                    if scale.size > 0:
+                        y = y * scale[c] + shift[c]
+                    if act:
+                        y = y / (1.0 + np.exp(-y))
+                    out[m, t, c] = y
+        return out
+
+    @_njit
+    def conv(x, w, b, k, stride):
+        """Zero-padded 1-D convolution over time of ``x [M, L, C]`` as one im2col matrix product."""
+        m_, l_, c_ = x.shape
+        pad = k // 2
+        lo = (l_ + 2 * pad - k) // stride + 1
+        co = w.shape[1]
+        if k == 1 and stride == 1:
+            out = np.dot(x.reshape((m_ * l_, c_)), w)
+        else:
+            u = np.zeros((m_ * lo, k * c_), dtype=np.float32)
+            for m in range(m_):
+                for o in range(lo):
+                    r = m * lo + o
+                    for j in range(k):
+                        t = o * stride + j - pad
+                        if t >= 0 and t < l_:
+                            u[r, j * c_:(j + 1) * c_] = x[m, t]
+            out = np.dot(u, w)
+        for r in range(out.shape[0]):
+            for c in range(co):
+                out[r, c] += b[0, c]
+        return out.reshape((m_, lo, co))
+
+    @_njit
+    def expand(h, s_, v_, n_):
+        """``[S*N, L, C]`` -> ``[S*V*N, L, C]`` ordered (scene, variant, candidate)."""
+        out = np.empty((s_ * v_ * n_, h.shape[1], h.shape[2]), dtype=np.float32)
+        for s in range(s_):
+            for v in range(v_):
+                for n in range(n_):
+                    out[(s * v_ + v) * n_ + n] = h[s * n_ + n]
+        return out
+
+    @_njit
+    def attention(h, g, b, wq, wo, bo, heads, keys, values, bias, group):
+        """``h + Out(softmax(Q K + bias) V)`` with ``Q = LN(h) Wq``; ``group`` rows share a token set."""
+        m_, l_, c_ = h.shape
+        q = np.dot(norm_act(h, g, b, np.empty(0, np.float32), np.empty(0, np.float32), False, 1e-5)
+                   .reshape((m_ * l_, c_)), wq)
+        sets = m_ // group
+        q3 = q.reshape((sets, group * l_, c_))
+        dh = c_ // heads
+        o = np.empty((sets, group * l_, c_), dtype=np.float32)
+        n_tok = bias.shape[1]
+        for r in range(sets):
+            for hd in range(heads):
+                if heads == 1:
+                    qh = q3[r]
+                else:
+                    qh = np.ascontiguousarray(q3[r, :, hd * dh:(hd + 1) * dh])
+                sc = np.dot(qh, keys[r, hd])
+                for i in range(sc.shape[0]):
+                    mx = -np.inf
+                    for j in range(n_tok):
+                        sc[i, j] += bias[r, j]
+                        if sc[i, j] > mx:
+                            mx = sc[i, j]
+                    tot = 0.0
+                    for j in range(n_tok):
+                        e = np.exp(sc[i, j] - mx)
+                        sc[i, j] = e
+                        tot += e
+                    inv = 1.0 / tot
+                    for j in range(n_tok):
+                        sc[i, j] *= inv
+                oh = np.dot(sc, values[r, hd])
+                if heads == 1:
+                    o[r] = oh
+                else:
+                    o[r, :, hd * dh:(hd + 1) * dh] = oh
+        out = np.dot(o.reshape((m_ * l_, c_)), wo).reshape((m_, l_, c_))
+        for m in range(m_):
+            for t in range(l_):
+                for c in range(c_):
+                    out[m, t, c] += bo[0, c] + h[m, t, c]
+        return out
+
+    @_njit
+    def sample(x0, flat, table, plan, io, first_attention, film, time_terms, c_x, c_eps, kflat, kvtab, bias, coef,
+               s_, v_, n_):
+        """All DDIM steps: ``x0 [S*N, L, c_io]`` (patched, channels-last) -> final sample, same layout."""
+        empty = np.empty(0, np.float32)
+        x = x0.copy()
+        n_tok = bias.shape[1]
+        sets = s_ * v_
+        for step in range(c_x.shape[0]):
+            h = conv(x, weight(flat, table, io[0]), weight(flat, table, io[1]), io[6], 1)
+            skips = [h]
+            skips.pop()
+            attn_i = 0
+            for p in range(plan.shape[0]):
+                if p == first_attention and v_ > 1:
+                    h = expand(h, s_, v_, n_)
+                    for i in range(len(skips)):
+                        skips[i] = expand(skips[i], s_, v_, n_)
+                op = plan[p, 0]
+                if op == 0:
+                    skips.append(h)
+                elif op == 1:
+                    k = plan[p, 15]
+                    a = norm_act(h, weight(flat, table, plan[p, 1]), weight(flat, table, plan[p, 2]), empty, empty,
+                                 True, 1e-5)
+                    a = conv(a, weight(flat, table, plan[p, 3]), weight(flat, table, plan[p, 4]), k, 1)
+                    tt = time_terms[step, plan[p, 13]]
+                    co = a.shape[2]
+                    if film:
+                        a = norm_act(a, empty.reshape((0, 0)), empty.reshape((0, 0)), tt[0, :co], tt[1, :co], True,
+                                     1e-5)
+                    else:
+                        for m in range(a.shape[0]):
+                            for t in range(a.shape[1]):
+                                for c in range(co):
+                                    a[m, t, c] += tt[0, c]
+                        a = norm_act(a, weight(flat, table, plan[p, 5]), weight(flat, table, plan[p, 6]), empty,
+                                     empty, True, 1e-5)
+                    a = conv(a, weight(flat, table, plan[p, 7]), weight(flat, table, plan[p, 8]), k, 1)
+                    if plan[p, 9] >= 0:
+                        a += conv(h, weight(flat, table, plan[p, 9]), weight(flat, table, plan[p, 10]), 1, 1)
+                    else:
+                        a += h
+                    if plan[p, 14] == 1:
+                        a += skips.pop()
+                    h = a
+                elif op == 2:
+                    rk = kvtab[attn_i]
+                    c = h.shape[2]
+                    heads = plan[p, 6]
+                    dh = c // heads
+                    keys = kflat[rk[0]:rk[0] + sets * c * n_tok].reshape((sets, heads, dh, n_tok))
+                    values = kflat[rk[1]:rk[1] + sets * c * n_tok].reshape((sets, heads, n_tok, dh))
+                    h = attention(h, weight(flat, table, plan[p, 1]), weight(flat, table, plan[p, 2]),
+                                  weight(flat, table, plan[p, 3]), weight(flat, table, plan[p, 4]),
+                                  weight(flat, table, plan[p, 5]), heads, keys, values, bias, h.shape[0] // sets)
+                    attn_i += 1
+                elif op == 3:
+                    h = conv(h, weight(flat, table, plan[p, 1]), weight(flat, table, plan[p, 2]), 3, 2)
+                elif op == 4:
+                    up = np.empty((h.shape[0], 2 * h.shape[1], h.shape[2]), dtype=np.float32)
+                    for m in range(h.shape[0]):
+                        for t in range(h.shape[1]):
+                            up[m, 2 * t] = h[m, t]
+                            up[m, 2 * t + 1] = h[m, t]
+                    h = up
+                    if plan[p, 1] >= 0:
+                        h = conv(h, weight(flat, table, plan[p, 1]), weight(flat, table, plan[p, 2]), 3, 1)
+            a = norm_act(h, weight(flat, table, io[2]), weight(flat, table, io[3]), empty, empty, True, 1e-5)
+            e = conv(a, weight(flat, table, io[4]), weight(flat, table, io[5]), io[6], 1)
+            for s in range(s_):
+                for n in range(n_):
+                    row = s * n_ + n
+                    for t in range(x.shape[1]):
+                        for c in range(x.shape[2]):
+                            acc = 0.0
+                            for v in range(v_):
+                                acc += coef[s, v] * e[(s * v_ + v) * n_ + n, t, c]
+                            x[row, t, c] = c_x[step] * x[row, t, c] + c_eps[step] * acc
+        return x
+
+    return sample
+
+
+_KERNELS: dict = {}
+
+
+def fused_kernels():
+    """The compiled sampling kernel (built once per process; numba caches the machine code on disk)."""
+    if "sample" not in _KERNELS:
+        _KERNELS["sample"] = _build_kernels()
+    return _KERNELS["sample"]
+
+
+class _FusedRunner:
+    """Encoder and K/V in torch (once per call), then the numba kernel for the whole DDIM loop."""
+
+    def __init__(self, graph: SamplerGraph, packed: FusedUNet, time_terms: np.ndarray, threads: int):
+        self.graph, self.packed, self.time_terms, self.threads = graph, packed, time_terms, threads
+        self.kernel = fused_kernels()
+
+    def __call__(self, feeds: dict) -> np.ndarray:
+        g, p = self.graph, self.packed
+        with torch_threads(self.threads), torch.inference_mode():
+            t = {k: torch.from_numpy(feeds[k]) for k in _INPUTS}
+            cond = {k: t[k] for k in _INPUTS[:6]}
+            kv, bias = g.model.context_cache(cond, t["style"][g.index], g.scene_keep, g.style_keep, g.index)
+        parts, table, off = [], [], 0
+        for k, v in kv:
+            kk, vv = k.numpy().ravel(), v.numpy().ravel()
+            table.append([off, off + kk.size])
+            parts += [kk, vv]
+            off += kk.size + vv.size
+        kflat = np.concatenate(parts).astype(np.float32)
+        bias2 = np.ascontiguousarray(bias.numpy().reshape(bias.shape[0], -1), dtype=np.float32)
+        cfg = p.cfg
+        x0 = np.ascontiguousarray(feeds["noise"].transpose(0, 2, 1).reshape(g.b * g.n, cfg.horizon // cfg.patch,
+                                                                            2 * cfg.patch))
+        x = self.kernel(x0, p.flat, p.table, p.plan, p.io, p.first_attention, p.film, self.time_terms,
+                        np.asarray(g.c_x, np.float32), np.asarray(g.c_eps, np.float32), kflat,
+                        np.asarray(table, np.int64), bias2, np.ascontiguousarray(feeds["coef"], np.float32),
+                        g.b, g.v, g.n)
+        return x.reshape(g.b, g.n, cfg.horizon, 2).transpose(0, 1, 3, 2)
+
+
+class _TorchRunner:
+    def __init__(self, graph: SamplerGraph, threads: int, device):
+        self.graph, self.threads, self.device = graph.to(device), threads, device
+
+    def __call__(self, feeds: dict) -> np.ndarray:
+        with torch_threads(self.threads), torch.inference_mode():
+            args = [torch.from_numpy(feeds[k]).to(self.device) for k in _INPUTS]
+            return self.graph(*args).cpu().numpy()
