@@ -292,17 +292,20 @@ class SamplingExpert:
 
     # -- public API -----------------------------------------------------------------
     def plan(self, v0, w0, goal_ego, peds_ego=None, occupancy_ego=None, style=(0, 0, 0, 0),
-             rng_seed: int = 0) -> ExpertResult:
+             rng_seed: int = 0, *, ped_mask=None) -> ExpertResult:
         """Plan for one (scene, style), everything in the ego frame (robot at the origin heading +x).
 
         v0 in [0, 1] m/s, w0 in [-pi, pi] rad/s; ``goal_ego (2,)``; ``peds_ego [M, 4]``
-        (x, y, vx, vy) or None; ``occupancy_ego [50, 50]`` (0.2 m cells, convention of
-        :mod:`planners.sogudiff.cost`) or None; ``style`` 4 values in [-1, 1].
+        (x, y, vx, vy) or None; ``ped_mask [M]`` (optional) keeps only the True rows -
+        pass it with zero-padded arrays such as ``Observation.ego_pedestrians()``, since a
+        zero row is a person standing on the robot; ``occupancy_ego [50, 50]`` (0.2 m
+        cells, convention of :mod:`planners.sogudiff.cost`) or None; ``style`` 4 values
+        in [-1, 1].
         """
-        return self.plan_styles(v0, w0, goal_ego, peds_ego, occupancy_ego, [style], rng_seed)[0]
+        return self.plan_styles(v0, w0, goal_ego, peds_ego, occupancy_ego, [style], rng_seed, ped_mask=ped_mask)[0]
 
     def plan_styles(self, v0, w0, goal_ego, peds_ego=None, occupancy_ego=None, styles: Sequence = ((0, 0, 0, 0),),
-                    rng_seed: int = 0) -> list:
+                    rng_seed: int = 0, *, ped_mask=None) -> list:
         """:meth:`plan` for several styles of one scene, sharing the style-independent work."""
         t_start = time.perf_counter()
         v0 = _check_scalar("v0", v0, 0.0, C.V_MAX)
@@ -310,6 +313,13 @@ class SamplingExpert:
         goal = np.asarray(goal_ego, dtype=np.float64).reshape(-1)
         if goal.shape != (2,) or not np.all(np.isfinite(goal)):
             raise ValueError(f"goal_ego: expected 2 finite values, got {np.asarray(goal_ego).tolist()!r}")
+        if ped_mask is not None:
+            raw = np.zeros((0, 4)) if peds_ego is None else np.asarray(peds_ego, dtype=np.float64)
+            mask = np.asarray(ped_mask).reshape(-1)
+            if raw.ndim != 2 or mask.shape != (raw.shape[0],):
+                raise ValueError(f"ped_mask: expected shape ({raw.shape[0] if raw.ndim == 2 else '?'},) matching "
+                                 f"peds_ego {raw.shape}, got {mask.shape}")
+            peds_ego = raw[mask.astype(bool)]
         peds = C._check_peds(peds_ego)
         if occupancy_ego is not None:
             occ = np.asarray(occupancy_ego)

@@ -63,7 +63,7 @@ class SoGuDiffPlanner(Planner):
     def __init__(self, checkpoint: Optional[str] = None, style=(0.0, 0.0, 0.0, 0.0), style_weight=5.0,
                  scene_weight: float = 1.0, guidance_mode: str = "per_axis", normalize_weights: bool = True,
                  num_samples: int = 5, ddim_steps: int = 20, use_projection: bool = True, threads: int = 2,
-                 backend: str = "auto", seed: int = 0, projection: Optional[dict] = None):
+                 backend: str = "fused", seed: int = 0, projection: Optional[dict] = None):
         from planners.sogudiff.projection import FeasibilityProjection, ProjectionConfig
         from planners.sogudiff.runtime import GuidedSampler
 

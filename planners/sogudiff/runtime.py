@@ -539,6 +539,44 @@ def _build_kernels():
 _KERNELS: dict = {}
 
 
+def _scipy_openblas():
+    """ctypes handle of the OpenBLAS that scipy (hence numba's ``np.dot``) calls, or None if not found."""
+    if "blas" not in _KERNELS:
+        import ctypes
+        from pathlib import Path
+
+        import scipy
+
+        lib = None
+        for path in sorted((Path(scipy.__file__).resolve().parent.parent / "scipy.libs").glob("libscipy_openblas*")):
+            try:
+                cand = ctypes.CDLL(str(path))
+                cand.scipy_openblas_get_num_threads.restype = ctypes.c_int
+                cand.scipy_openblas_set_num_threads.argtypes = [ctypes.c_int]
+                lib = cand
+                break
+            except (OSError, AttributeError):
+                continue
+        _KERNELS["blas"] = lib
+    return _KERNELS["blas"]
+
+
+@contextmanager
+def blas_threads(n: int):
+    """Run numba's BLAS calls with ``n`` threads (multi-threaded OpenBLAS on these small matrices is up to
+    100x slower on a busy 2-core machine), restoring the previous setting afterwards."""
+    lib = _scipy_openblas()
+    if lib is None:
+        yield
+        return
+    old = lib.scipy_openblas_get_num_threads()
+    lib.scipy_openblas_set_num_threads(int(n))
+    try:
+        yield
+    finally:
+        lib.scipy_openblas_set_num_threads(old)
+
+
 def fused_kernels():
     """The compiled sampling kernel (built once per process; numba caches the machine code on disk)."""
     if "sample" not in _KERNELS:
@@ -570,10 +608,11 @@ class _FusedRunner:
         cfg = p.cfg
         x0 = np.ascontiguousarray(feeds["noise"].transpose(0, 2, 1).reshape(g.b * g.n, cfg.horizon // cfg.patch,
                                                                             2 * cfg.patch))
-        x = self.kernel(x0, p.flat, p.table, p.plan, p.io, p.first_attention, p.film, self.time_terms,
-                        np.asarray(g.c_x, np.float32), np.asarray(g.c_eps, np.float32), kflat,
-                        np.asarray(table, np.int64), bias2, np.ascontiguousarray(feeds["coef"], np.float32),
-                        g.b, g.v, g.n)
+        with blas_threads(1):
+            x = self.kernel(x0, p.flat, p.table, p.plan, p.io, p.first_attention, p.film, self.time_terms,
+                            np.asarray(g.c_x, np.float32), np.asarray(g.c_eps, np.float32), kflat,
+                            np.asarray(table, np.int64), bias2, np.ascontiguousarray(feeds["coef"], np.float32),
+                            g.b, g.v, g.n)
         return x.reshape(g.b, g.n, cfg.horizon, 2).transpose(0, 1, 3, 2)
 
 

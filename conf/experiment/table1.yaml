@@ -1,0 +1,10 @@
+# @package _global_
+# Table I: SoGuDiff (neutral) and every available baseline on the 500 random_crowd scenes.
+#   python -m bench.evaluate -m experiment=table1 hydra/launcher=joblib
+defaults:
+  - override /suite: random_crowd
+name: table1
+hydra:
+  sweeper:
+    params:
+      +variant: sogudiff,sfm,orca,sicnav,sicnav_np,mpc_cvmm

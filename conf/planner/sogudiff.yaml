@@ -1,0 +1,14 @@
+# SoGuDiff (paper Sec. IV): guided diffusion sampling -> selector -> feasibility projection.
+_target_: planners.sogudiff.planner.SoGuDiffPlanner
+checkpoint: null            # null: the shipped checkpoint planners/sogudiff/checkpoints/sogudiff_default.pt
+style: {prox: 0.0, pass: 0.0, yield: 0.0, group: 0.0}
+style_weight: 5.0           # w (one value, or four per-axis values); normalised over the active axes
+scene_weight: 1.0           # w_s
+guidance_mode: per_axis     # per_axis (eq. 2, 6 variants) | joint (3 variants)
+normalize_weights: true     # the paper's --w_normalize
+num_samples: 5              # N candidates
+ddim_steps: 20
+use_projection: true        # false: the "no projection" ablation
+threads: 2
+backend: fused              # fused (default CPU runtime) | onnx | torch
+seed: 0

@@ -1,0 +1,8 @@
+# @package _global_
+# yield +1 with total guidance weight 3 (Table IV)
+defaults:
+  - override /planner: sogudiff
+planner:
+  style: {prox: 0.0, pass: 0.0, yield: 1.0, group: 0.0}
+  style_weight: 3.0
+label: sogudiff (yield=+1, sum w=3)
