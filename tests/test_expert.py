@@ -134,3 +134,15 @@ def test_pass_axis_selects_the_side():
     both = np.stack([right.traj_full[1:], left.traj_full[1:]])
     side = C.social_terms(both, ped, [0, 1, 0, 0])["side"]
     assert side[0] < side[1]
+
+
+def test_ped_mask_drops_padded_rows():
+    padded = np.zeros((4, 4))
+    padded[0] = HEAD_ON[0]
+    ex = SamplingExpert(SMALL)
+    a = ex.plan(0.6, 0.0, [5.0, 0.0], padded, None, [0, 0, 0, 0], rng_seed=0,
+                ped_mask=[True, False, False, False])
+    b = ex.plan(0.6, 0.0, [5.0, 0.0], HEAD_ON, None, [0, 0, 0, 0], rng_seed=0)
+    np.testing.assert_array_equal(a.modes[0].controls, b.modes[0].controls)
+    with pytest.raises(ValueError, match="ped_mask"):
+        ex.plan(0.6, 0.0, [5.0, 0.0], padded, None, [0, 0, 0, 0], ped_mask=[True])

@@ -43,6 +43,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 import time
 from pathlib import Path
@@ -347,17 +348,18 @@ def check(n_scenes: int, out_dir, seed: int = 0, paper_cache=None, budget="defau
 
 
 def timing(n_scenes: int, budget: str, seed: int = 0) -> dict:
-    """Median / p90 seconds of ``plan`` per (scene, style) with single plan() calls (no sharing across styles)."""
+    """Median / p90 wall ms (and median process CPU ms) of single ``plan`` calls per (scene, style), no sharing."""
     scenes, source = sample_scenes(n_scenes)
     warm = warmup()
     expert = SamplingExpert(budget, seed=seed)
     styles = [np.zeros(4)] + [s for _, _, s in axis_styles()]
-    times, per_m = [], {}
+    times, cpu, per_m = [], [], {}
     for k, sc in enumerate(scenes):
         style = styles[k % len(styles)]
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         expert.plan(sc["v0"], sc["w0"], sc["goal"], sc["peds"], sc["occ"], style, rng_seed=k)
         dt = time.perf_counter() - t
+        cpu.append(time.process_time() - c)
         times.append(dt)
         per_m.setdefault(sc["peds"].shape[0], []).append(dt)
     # worst case: 10 pedestrians around the robot
@@ -370,7 +372,8 @@ def timing(n_scenes: int, budget: str, seed: int = 0) -> dict:
         t10.append(time.perf_counter() - t)
     summary = {"budget": budget, "source": source, "n": len(times), "warmup_s": warm,
                "median_ms": float(np.median(times) * 1e3), "p90_ms": float(np.percentile(times, 90) * 1e3),
-               "max_ms": float(np.max(times) * 1e3),
+               "max_ms": float(np.max(times) * 1e3), "median_cpu_ms": float(np.median(cpu) * 1e3),
+               "load_average_1min": os.getloadavg()[0] if hasattr(os, "getloadavg") else None,
                "median_ms_by_num_peds": {int(m): float(np.median(v) * 1e3) for m, v in sorted(per_m.items())},
                "median_ms_10_peds": float(np.median(t10) * 1e3)}
     print(json.dumps(summary, indent=2))

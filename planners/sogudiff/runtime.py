@@ -279,7 +279,9 @@ class FusedUNet:
             return len(self._arrays) - 1
 
         def conv(mod) -> tuple[int, int]:
-            return add(mod.weight), add(mod.bias)
+            k, c_in = mod.k, mod.c_in
+            w = mod.weight.detach().reshape(k, c_in, -1).permute(1, 0, 2).reshape(c_in, -1)  # [C, k*Co]
+            return add(w), add(mod.bias)
 
         plan = []
         self.res_modules = []
@@ -346,53 +348,113 @@ def _build_kernels():
         return flat[off:off + r * c].reshape((r, c))
 
     @_njit
+    def fast_exp(a):
+        """In-place float32 exp of a 1-D array (Cody-Waite range reduction + degree-7 Taylor polynomial,
+        relative error < 2e-7); vectorises, unlike the scalar libm call."""
+        n = a.shape[0]
+        ki = np.empty(n, dtype=np.int32)
+        for i in range(n):
+            x = min(max(a[i], np.float32(-87.0)), np.float32(88.0))
+            zero = a[i] < np.float32(-87.0)
+            k = np.floor(x * np.float32(1.4426950408889634) + np.float32(0.5))
+            r = x - k * np.float32(0.693145751953125) - k * np.float32(1.428606765330187e-06)
+            p = np.float32(1.0 / 5040.0)
+            p = p * r + np.float32(1.0 / 720.0)
+            p = p * r + np.float32(1.0 / 120.0)
+            p = p * r + np.float32(1.0 / 24.0)
+            p = p * r + np.float32(1.0 / 6.0)
+            p = p * r + np.float32(0.5)
+            p = p * r + np.float32(1.0)
+            p = p * r + np.float32(1.0)
+            a[i] = np.float32(0.0) if zero else p
+            ki[i] = (np.int32(k) + np.int32(127)) << 23
+        scale = ki.view(np.float32)
+        for i in range(n):
+            a[i] *= scale[i]
+
+    @_njit
+    def silu_(a):
+        """In-place SiLU y / (1 + exp(-y)) of a 1-D array."""
+        e = -a
+        fast_exp(e)
+        for i in range(a.shape[0]):
+            a[i] = a[i] / (np.float32(1.0) + e[i])
+
+    @_njit
     def norm_act(x, g, b, scale, shift, act, eps):
         """LayerNorm over channels of ``x [M, L, C]`` (+ affine g/b) (+ FiLM scale/shift) (+ SiLU)."""
         m_, l_, c_ = x.shape
-        out = np.empty_like(x)
-        inv_c = 1.0 / c_
-        for m in range(m_):
-            for t in range(l_):
-                row = x[m, t]
-                mean = 0.0
+        rows = m_ * l_
+        x2 = x.reshape((rows, c_))
+        out = np.empty((rows, c_), dtype=np.float32)
+        inv_c = np.float32(1.0 / c_)
+        affine, film = g.size > 0, scale.size > 0
+        for r in range(rows):
+            row = x2[r]
+            mean = np.float32(0.0)
+            for c in range(c_):
+                mean += row[c]
+            mean *= inv_c
+            var = np.float32(0.0)
+            for c in range(c_):
+                d = row[c] - mean
+                var += d * d
+            inv = np.float32(1.0) / np.sqrt(var * inv_c + np.float32(eps))
+            o = out[r]
+            for c in range(c_):
+                o[c] = (row[c] - mean) * inv
+            if affine:
                 for c in range(c_):
-                    mean += row[c]
-                mean *= inv_c
-                var = 0.0
+                    o[c] = o[c] * g[0, c] + b[0, c]
+            if film:
                 for c in range(c_):
-                    d = row[c] - mean
-                    var += d * d
-                inv = 1.0 / np.sqrt(var * inv_c + eps)
-                for c in range(c_):
-                    y = (row[c] - mean) * inv
-                    if g.size > 0:
-                        y = y * g[0, c] + b[0, c]
-                    if scale.size > 0:
-                        y = y * scale[c] + shift[c]
-                    if act:
-                        y = y / (1.0 + np.exp(-y))
-                    out[m, t, c] = y
-        return out
+                    o[c] = o[c] * scale[c] + shift[c]
+        if act:
+            silu_(out.reshape(rows * c_))
+        return out.reshape((m_, l_, c_))
 
     @_njit
     def conv(x, w, b, k, stride):
-        """Zero-padded 1-D convolution over time of ``x [M, L, C]`` as one im2col matrix product."""
+        """Zero-padded 1-D convolution over time of ``x [M, L, C]``; ``w [C, k*Co]`` holds the taps side by
+        side.  Stride 1: one matrix product for all taps, then a shifted sum; stride 2: im2col."""
         m_, l_, c_ = x.shape
         pad = k // 2
-        lo = (l_ + 2 * pad - k) // stride + 1
-        co = w.shape[1]
-        if k == 1 and stride == 1:
-            out = np.dot(x.reshape((m_ * l_, c_)), w)
-        else:
-            u = np.zeros((m_ * lo, k * c_), dtype=np.float32)
+        co = w.shape[1] // k
+        x2 = x.reshape((m_ * l_, c_))
+        if stride == 1:
+            y = np.dot(x2, w)
+            out = np.empty((m_ * l_, co), dtype=np.float32)
             for m in range(m_):
-                for o in range(lo):
-                    r = m * lo + o
+                base = m * l_
+                for t in range(l_):
+                    o = out[base + t]
+                    for c in range(co):
+                        o[c] = b[0, c]
                     for j in range(k):
-                        t = o * stride + j - pad
-                        if t >= 0 and t < l_:
-                            u[r, j * c_:(j + 1) * c_] = x[m, t]
-            out = np.dot(u, w)
+                        s = t + j - pad
+                        if s >= 0 and s < l_:
+                            yr = y[base + s]
+                            off = j * co
+                            for c in range(co):
+                                o[c] += yr[off + c]
+            return out.reshape((m_, l_, co))
+        lo = (l_ + 2 * pad - k) // stride + 1
+        u = np.zeros((m_ * lo, k * c_), dtype=np.float32)
+        for m in range(m_):
+            for o in range(lo):
+                ur = u[m * lo + o]
+                for j in range(k):
+                    s = o * stride + j - pad
+                    if s >= 0 and s < l_:
+                        xr = x2[m * l_ + s]
+                        for c in range(c_):
+                            ur[j * c_ + c] = xr[c]
+        wt = np.empty((k * c_, co), dtype=np.float32)  # taps stacked vertically for im2col
+        for j in range(k):
+            for c in range(c_):
+                for q in range(co):
+                    wt[j * c_ + c, q] = w[c, j * co + q]
+        out = np.dot(u, wt)
         for r in range(out.shape[0]):
             for c in range(co):
                 out[r, c] += b[0, c]
@@ -427,17 +489,18 @@ def _build_kernels():
                     qh = np.ascontiguousarray(q3[r, :, hd * dh:(hd + 1) * dh])
                 sc = np.dot(qh, keys[r, hd])
                 for i in range(sc.shape[0]):
-                    mx = -np.inf
+                    mx = np.float32(-np.inf)
                     for j in range(n_tok):
                         sc[i, j] += bias[r, j]
-                        if sc[i, j] > mx:
-                            mx = sc[i, j]
-                    tot = 0.0
+                        mx = max(mx, sc[i, j])
                     for j in range(n_tok):
-                        e = np.exp(sc[i, j] - mx)
-                        sc[i, j] = e
-                        tot += e
-                    inv = 1.0 / tot
+                        sc[i, j] -= mx
+                fast_exp(sc.reshape(sc.size))
+                for i in range(sc.shape[0]):
+                    tot = np.float32(0.0)
+                    for j in range(n_tok):
+                        tot += sc[i, j]
+                    inv = np.float32(1.0) / tot
                     for j in range(n_tok):
                         sc[i, j] *= inv
                 oh = np.dot(sc, values[r, hd])
