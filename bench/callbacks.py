@@ -22,6 +22,15 @@ class ReportOnMultirunEnd(Callback):
         except Exception as exc:  # a report failure must not hide the finished jobs
             print(f"[report] could not aggregate {root}: {exc}")
             return
+        figure = config.get("figure")
+        if figure in ("sweep", "compose"):
+            from bench.figures import compose_figure, sweep_figure
+
+            try:
+                for i, p in enumerate((sweep_figure if figure == "sweep" else compose_figure)(root)):
+                    paths[f"fig_{figure}_{i}"] = p
+            except Exception as exc:
+                print(f"[report] could not draw the {figure} figure for {root}: {exc}")
         print(f"[report] {root}:")
         for kind, path in paths.items():
             print(f"  {kind}: {path}")

@@ -7,6 +7,7 @@ defaults:
 
 name: default          # results go to results/<name>/...
 label: null            # display label of the planner's rows (default: planner name + style)
+figure: null           # fig_sweep / fig_compose presets: which trajectory figure to draw after the sweep
 
 env:                   # envs.simulator.SimConfig
   dt: 0.25

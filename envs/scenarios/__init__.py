@@ -8,6 +8,8 @@ name                      size     module
 ``random_crowd``          500      :mod:`envs.scenarios.random_crowd` (paper comparison set)
 ``geometric``             500      :mod:`envs.scenarios.geometric` (paper style set)
 ``geometric_100``         100      stratified subset of ``geometric`` (32/26/22/12/8)
+``geometric_fig4``        4        four representative ``geometric`` scenes for the figures
+                                   (passing 345, group 70, yield 190, overtaking 425)
 ``circle_crossing``       500      :mod:`envs.scenarios.circle_crossing` (CrowdNav test set)
 ``training``              None     :mod:`envs.scenarios.training` (unbounded stream)
 ``yaml:<path>``           file     :mod:`envs.scenarios.yaml_suite` (a user's own scenes)
@@ -27,11 +29,23 @@ __all__ = ["list_suites", "suite_size", "get_scene", "iter_scenes", "load_yaml_s
 
 YAML_PREFIX = "yaml:"
 
+#: ``geometric`` indices of the four representative scenes of the trajectory-distribution figures
+#: (paper Fig. 3 and 5): a head-on pass, a walking pair, a single crosser, a slower walker ahead.
+FIGURE_SCENES = (345, 70, 190, 425)
+
+
+def _figure_scene(index: int) -> Scene:
+    source = FIGURE_SCENES[index]
+    scene = geometric.generate(source)
+    return scene.replace(suite="geometric_fig4", index=index, meta={**scene.meta, "geometric_index": source})
+
+
 # name -> (size or None for unbounded, generator)
 _SUITES: dict[str, tuple[Optional[int], Callable[[int], Scene]]] = {
     "circle_crossing": (circle_crossing.SIZE, circle_crossing.generate),
     "geometric": (geometric.SIZE, geometric.generate),
     "geometric_100": (geometric.SIZE_100, geometric.generate_100),
+    "geometric_fig4": (len(FIGURE_SCENES), _figure_scene),
     "random_crowd": (random_crowd.SIZE, random_crowd.generate),
     "training": (None, training.generate),
 }

@@ -1,0 +1,3 @@
+name: geometric_fig4
+start: 0
+stop: null
