@@ -11,32 +11,53 @@ of three models, chosen by the constructor:
   (envs.orca's half-plane geometry, symbolically) among the other pedestrians *and
   the robot*, as a QP whose KKT conditions are constraints of the MPC, so the plan
   "knows" how the pedestrians will react to it.  Our pedestrians ignore the robot
-  (CrowdNav's invisible robot), so this model is deliberately wrong in the same
-  way SICNav's is when deployed among non-reactive agents: it expects them to yield.
+  (CrowdNav's invisible robot), so this model is wrong in the way SICNav is when
+  deployed among non-reactive agents: it expects them to take half of every
+  avoidance manoeuvre, and it collides when they do not (about 25 % of the
+  random_crowd episodes; see the issue-7 report).
 * ``human_model="orca", robot_in_lower_level=False``: the pedestrians' ORCA among
-  themselves only.  The prediction no longer depends on the plan, so it is computed
-  with :func:`envs.orca.orca_step` directly (no KKT) and handed to a plain MPC.
+  themselves only (what our simulator does).  The prediction no longer depends on the
+  plan, so it is computed with :func:`envs.orca.orca_velocities` directly (no KKT) and
+  handed to the same MPC as fixed trajectories.
 * ``human_model="cv"``: constant-velocity pedestrians (the MPC-CVMM baseline, facts 5.1).
 
 Pedestrian goals: ``privileged=True`` uses the true goals of :class:`SceneInfo`
 (SICNav-p), matched to the observed pedestrians (the observation lists them nearest
-first without identities) by tracking them and assigning goals with the Hungarian
-method on how well each goal's preferred velocity explains the observed velocities;
-``privileged=False`` uses ``position + goal_time x velocity`` (SICNav-np, 2 s).
+first without identities) by :class:`GoalMatcher`; ``privileged=False`` uses
+``position + goal_time x velocity`` (SICNav-np, 2 s).  The lower level uses the
+simulator's ORCA parameters (time horizon 2 s, neighbour distance 10 m, radius margin
+0.01 m, max speed ``ped_max_speed``) rather than the original's model values
+(radius 0.35, horizon 2.5 s, max speed 1.2), so that with true goals it is the
+simulator's own pedestrian model.
+
+Deviations from facts 5.1, all for speed or for our simulator, each a config key:
+
+* ``kkt_ped_lines="frozen"``: the half-planes *between* pedestrians come from the
+  numeric ORCA response to the warm-start plan; the robot's half-plane in every
+  pedestrian's problem stays symbolic ("symbolic" = the original, ~10x slower);
+* ``complementarity="fb"``: the relaxed complementarity ``lambda (-g) = rho`` as a
+  smoothed Fischer-Burmeister equation, ``rho = 1e-8`` (the original: 1e-10 in product
+  form, available as ``"relaxed"``);
+* ``swept_collision=True``: the pedestrian discs hold over each step's straight-line
+  motion (the simulator's swept collision test), not only at the step's end;
+* the velocity QP's slack weight ``orca_slack_weight = 1e4`` (so the QP's answer is
+  within 1e-4 of linearProgram2's), the MPC's slack penalties ``1e4 s + 1e6 s^2``.
 
 Warm start (facts 5.1, "essential"): the robot driven as an ORCA agent toward its
 goal, converted to unicycle commands within the limits, rolled out with the
 pedestrian model; or the previous solution shifted by one step, whichever scores
-better on the MPC cost.  The pedestrian KKT variables are initialised from the exact
-numeric ORCA response to that robot plan.
+better on the MPC cost (a collision-free plan first).  The pedestrian KKT velocities
+are initialised from the exact numeric ORCA response to that robot plan.
 
 Solver: IPOPT (MUMPS) through a CasADi ``nlpsol`` built once per pedestrian count
-and kept for the planner's lifetime (a cache of at most ``num_observed + 1`` NLPs),
-warm-started with the primal guess only (stack-notes 3).  When IPOPT does not report
-success (iteration cap, infeasibility, NaN) the planner falls back to the first action
-of the warm-start plan if that plan is predicted collision-free, otherwise to a
-controlled stop (maximum braking, turn rate toward 0).  :meth:`step_info` returns
-``solve_ms``, ``solve_failed``, ``fallback`` and ``iterations`` of the last step.
+and kept for the planner's lifetime (a cache of at most ``num_observed + 1`` NLPs,
+~0.1-1 s each to build), warm-started with the primal guess only (stack-notes 3),
+iteration cap ``max_iter``.  When IPOPT neither converges nor stops at the cap with a
+feasible iterate, the planner falls back to the first action of the warm-start plan
+if that plan is predicted collision-free, otherwise to a controlled stop (maximum
+braking, turn rate toward 0).  :meth:`step_info` returns ``solve_ms``,
+``solve_cpu_ms``, ``solve_failed``, ``fallback``, ``solve_capped``, ``iterations`` and
+``act_ms`` of the last step (the evaluator stores their per-episode means).
 """
 
 from __future__ import annotations
@@ -49,13 +70,15 @@ from typing import Optional
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from baselines.sicnav_ocp import OcpResult, OcpSettings, SicnavOCP
-from envs.geometry import wrap_angle
+from baselines.sicnav_ocp import PED_LINE_MODES, NumericOrcaLines, OcpSettings, SicnavOCP
+from envs.geometry import swept_min_distance, wrap_angle
 from envs.orca import Obstacles, OrcaParams, orca_velocities, preferred_velocities
+from envs.simulator import SimConfig
 from envs.types import Observation, RobotLimits
 from planners.base import Planner, PlannerMetadata, SceneInfo
 
 HUMAN_MODELS = ("orca", "cv")
+COMPLEMENTARITY = ("fb", "relaxed")
 
 
 # ---------------------------------------------------------------------------------------------
@@ -71,6 +94,7 @@ class SicnavConfig:
     privileged: bool = True
     human_model: str = "orca"  # "orca" or "cv"
     robot_in_lower_level: bool = True
+    kkt_ped_lines: str = "frozen"  # "frozen" or "symbolic" pedestrian-pedestrian half-planes (see module doc)
     horizon: int = 4
     goal_weight: float = 1.0
     terminal_goal_weight: float = 100.0
@@ -78,8 +102,10 @@ class SicnavConfig:
     slack_weight_l1: float = 1e4
     slack_weight_l2: float = 1e6
     orca_slack_weight: float = 1e4
-    complementarity_relax: float = 1e-10
+    complementarity: str = "fb"  # "fb" (smoothed Fischer-Burmeister) or "relaxed" (facts 5.1's product form)
+    complementarity_relax: float = 1e-8
     collision_buffer: float = 0.03
+    swept_collision: bool = True
     goal_time: float = 2.0  # SICNav-np: goal = position + goal_time * velocity
     ped_max_speed: float = 1.0
     orca_time_horizon: float = 2.0
@@ -89,9 +115,9 @@ class SicnavConfig:
     n_segments: int = 8  # static segment slots of the robot's capsule constraints (maps only)
     segment_range: float = 3.0
     n_ped_obstacle_lines: int = 4  # static half-plane slots per pedestrian and KKT step (maps only)
-    max_iter: int = 100
+    max_iter: int = 40
     tol: float = 1e-6
-    acceptable_tol: float = 1e-3
+    accept_violation: float = 1e-4
     max_cpu_time: float = 1e6
 
     def __post_init__(self):
@@ -105,17 +131,23 @@ class SicnavConfig:
 
         if not isinstance(self.name, str) or not self.name:
             raise ValueError(f"SicnavConfig.name = {self.name!r}: must be a non-empty string")
-        for key in ("privileged", "robot_in_lower_level"):
+        for key in ("privileged", "robot_in_lower_level", "swept_collision"):
             if not isinstance(getattr(self, key), (bool, np.bool_)):
                 raise ValueError(f"SicnavConfig.{key} = {getattr(self, key)!r}: must be true or false")
         if self.human_model not in HUMAN_MODELS:
             raise ValueError(f"SicnavConfig.human_model = {self.human_model!r}: allowed values are {HUMAN_MODELS}")
+        if self.kkt_ped_lines not in PED_LINE_MODES:
+            raise ValueError(f"SicnavConfig.kkt_ped_lines = {self.kkt_ped_lines!r}: allowed values are "
+                             f"{PED_LINE_MODES}")
         num("horizon", 1, integer=True)
         for key in ("goal_weight", "terminal_goal_weight", "omega_weight", "slack_weight_l1", "slack_weight_l2",
                     "collision_buffer", "orca_radius_margin", "complementarity_relax", "segment_range"):
             num(key, 0.0)
+        if self.complementarity not in COMPLEMENTARITY:
+            raise ValueError(f"SicnavConfig.complementarity = {self.complementarity!r}: allowed values are "
+                             f"{COMPLEMENTARITY}")
         for key in ("orca_slack_weight", "goal_time", "ped_max_speed", "orca_time_horizon",
-                    "orca_time_horizon_obst", "orca_neighbor_dist", "tol", "acceptable_tol", "max_cpu_time"):
+                    "orca_time_horizon_obst", "orca_neighbor_dist", "tol", "accept_violation", "max_cpu_time"):
             num(key, 0.0, strict=True)
         for key in ("n_segments", "n_ped_obstacle_lines", "max_iter"):
             num(key, 0, integer=True)
@@ -137,11 +169,12 @@ class SicnavConfig:
             domega_max=float(limits.alpha_max * dt), goal_weight=float(self.goal_weight),
             terminal_goal_weight=float(self.terminal_goal_weight), omega_weight=float(self.omega_weight),
             slack_weight_l1=float(self.slack_weight_l1), slack_weight_l2=float(self.slack_weight_l2),
-            collision_buffer=float(self.collision_buffer), orca_time_horizon=float(self.orca_time_horizon),
+            collision_buffer=float(self.collision_buffer), swept_collision=bool(self.swept_collision),
+            orca_time_horizon=float(self.orca_time_horizon),
             orca_neighbor_dist=float(self.orca_neighbor_dist), orca_radius_margin=float(self.orca_radius_margin),
             orca_slack_weight=float(self.orca_slack_weight), complementarity_relax=float(self.complementarity_relax),
-            max_iter=int(self.max_iter), tol=float(self.tol), acceptable_tol=float(self.acceptable_tol),
-            max_cpu_time=float(self.max_cpu_time))
+            complementarity=str(self.complementarity), max_iter=int(self.max_iter), tol=float(self.tol),
+            accept_violation=float(self.accept_violation), max_cpu_time=float(self.max_cpu_time))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -274,13 +307,17 @@ class SicnavPlanner(Planner):
         self._ocps: dict[tuple, SicnavOCP] = {}
         self._info: dict = {}
         self._plan: Optional[np.ndarray] = None
-        self._info_scene: Optional[SceneInfo] = None
+        self._lines = NumericOrcaLines(cfg.orca_time_horizon, 0.25, cfg.orca_neighbor_dist, cfg.orca_radius_margin)
 
     # -- episode ---------------------------------------------------------------------------
     def reset(self, scene_info: SceneInfo) -> None:
         cfg = self.config
         self._scene = scene_info
         self._dt = float(scene_info.dt)
+        self._robot_radius = float(scene_info.robot_radius)
+        if self._lines.dt != self._dt:
+            self._lines = NumericOrcaLines(cfg.orca_time_horizon, self._dt, cfg.orca_neighbor_dist,
+                                           cfg.orca_radius_margin)
         self._limits = scene_info.limits
         self._prev_u: Optional[np.ndarray] = None
         self._plan = None
@@ -299,6 +336,9 @@ class SicnavPlanner(Planner):
         else:
             self._obstacles = None
             self._segments = np.zeros((0, 4))
+        if scene_info.ped_radii is not None:
+            # build the NLP for the expected number of observed pedestrians now, not inside act()
+            self.ocp(min(len(scene_info.ped_radii), SimConfig().num_observed), occ is not None)
 
     def ocp(self, n_humans: int, has_map: bool) -> SicnavOCP:
         """The NLP for ``n_humans`` pedestrians (built on first use, then cached)."""
@@ -309,7 +349,7 @@ class SicnavPlanner(Planner):
                 cfg.ocp_settings(self._dt, self._limits), n_humans=int(n_humans),
                 n_segments=cfg.n_segments if has_map else 0,
                 human_model="kkt" if cfg.uses_kkt else "given",
-                n_ped_obstacle_lines=cfg.n_ped_obstacle_lines if has_map else 0)
+                n_ped_obstacle_lines=cfg.n_ped_obstacle_lines if has_map else 0, ped_lines=cfg.kkt_ped_lines)
         return self._ocps[key]
 
     def step_info(self) -> dict:
@@ -395,8 +435,12 @@ class SicnavPlanner(Planner):
             pos, vel = pos + dt * nv, nv
         return controls
 
-    def _score(self, controls, robot, goal, ped_xy, radii) -> tuple[float, float]:
-        """(MPC cost without slacks, worst disc violation) of a plan against predicted pedestrians."""
+    def _score(self, controls, robot, goal, ped_p0, ped_xy, radii) -> tuple[float, float]:
+        """(MPC cost without slacks, worst disc violation) of a plan against predicted pedestrians.
+
+        With ``swept_collision`` the distance of each step is the swept one
+        (:func:`envs.geometry.swept_min_distance`), as in the simulator.
+        """
         cfg = self.config
         rxy, _ = unicycle_rollout(robot, controls, self._dt)
         K = rxy.shape[0]
@@ -406,7 +450,13 @@ class SicnavPlanner(Planner):
             0.5 * cfg.omega_weight * float(np.sum(controls[:, 1] ** 2))
         viol = 0.0
         if ped_xy.shape[0]:
-            d = np.linalg.norm(rxy[None, :, :] - ped_xy, axis=2)
+            if cfg.swept_collision:
+                r_all = np.vstack([robot[None, :2], rxy])
+                p_all = np.concatenate([ped_p0[:, None, :], ped_xy], axis=1)
+                d = np.stack([swept_min_distance(r_all[k], r_all[k + 1], p_all[:, k], p_all[:, k + 1])
+                              for k in range(K)], axis=1)
+            else:
+                d = np.linalg.norm(rxy[None, :, :] - ped_xy, axis=2)
             need = self._robot_radius + radii[:, None] + cfg.collision_buffer
             viol = float(np.max(np.maximum(need - d, 0.0)))
         return cost, viol
@@ -441,7 +491,7 @@ class SicnavPlanner(Planner):
             rxy_all = np.vstack([robot[None, :2], rxy])
             rvel_all = np.vstack([v_cur * np.array([[math.cos(robot[2]), math.sin(robot[2])]]), rvel])
             pvel, pxy = self._ped_rollout(peds, goals, radii, rxy_all, rvel_all, with_robot=cfg.uses_kkt)
-            cost, viol = self._score(c, robot, goal, pxy, radii)
+            cost, viol = self._score(c, robot, goal, peds[:, :2], pxy, radii)
             key = (viol > 1e-6, cost if viol <= 1e-6 else viol)
             if best is None or key < best[0]:
                 best = (key, c, pvel, pxy, viol)
@@ -465,18 +515,19 @@ class SicnavPlanner(Planner):
                 fallback = True
             self._plan = unicycle_rollout(robot, u, dt)[0]
         v, w = clip_controls(u[:1], v_cur, w_cur, dv, dw, lim)[0]
-        self._info = {"solve_ms": res.solve_ms, "solve_failed": int(failed), "fallback": int(fallback),
-                      "iterations": res.iterations, "act_ms": 1e3 * (time.perf_counter() - t_start)}
+        self._info = {"solve_ms": res.solve_ms, "solve_cpu_ms": res.solve_cpu_ms, "solve_failed": int(failed),
+                      "fallback": int(fallback), "solve_capped": int(res.capped), "iterations": res.iterations,
+                      "act_ms": 1e3 * (time.perf_counter() - t_start)}
         return float(v), float(w)
 
     def _pack(self, ocp: SicnavOCP, robot, goal, peds, goals, radii, u_ws, pvel_ws, pxy_ws):
         """Parameters and the primal warm start of the NLP."""
         cfg = self.config
         n, K, dt = peds.shape[0], cfg.horizon, self._dt
-        vals = {"x0": robot[:5], "goal": goal, "r_robot": [self._robot_radius], "ped_r": radii}
+        vals = {"x0": robot[:5], "goal": goal, "r_robot": [self._robot_radius], "ped_r": radii,
+                "ped_p0": peds[:, :2]}
         segs = np.zeros((ocp.S, 5))
         if ocp.S and self._segments.shape[0]:
-            from envs.geometry import segment_point_distance  # noqa: F401  (documented helper)
             a, b = self._segments[:, :2], self._segments[:, 2:]
             ab = b - a
             t = np.clip(np.einsum("ij,ij->i", robot[None, :2] - a, ab) / np.maximum(np.einsum("ij,ij->i", ab, ab),
@@ -490,21 +541,18 @@ class SicnavPlanner(Planner):
         X = ocp.X
         xv = {"u": u_ws}
         if ocp.human_model == "kkt":
-            vals.update(ped_p0=peds[:, :2], ped_vel0=pvel_ws[:, 0] if n else np.zeros((0, 2)), ped_goal=goals,
+            vals.update(ped_vel0=pvel_ws[:, 0] if n else np.zeros((0, 2)), ped_goal=goals,
                         ped_vmax=np.full(n, cfg.ped_max_speed))
             if ocp.M and self._obstacles is not None and n:
                 vals["ped_olines"] = self._ped_obstacle_lines(ocp, peds, pvel_ws, pxy_ws, radii)
+            if ocp.frozen:
+                vals["ped_plines"] = np.stack([self._lines(pxy_ws[:, k - 1], pvel_ws[:, k - 1], radii)
+                                               for k in range(1, K)], axis=1) if K > 1 else None
             if ocp.kkt:
                 xv["hv"] = pvel_ws[:, 1:]
         else:
             vals["ped_traj"] = pxy_ws
-        params = self.P_pack(ocp, vals)
-        x_init = X.pack(xv)
-        return params, x_init
-
-    @staticmethod
-    def P_pack(ocp: SicnavOCP, vals: dict) -> np.ndarray:
-        return ocp.P.pack(vals)
+        return ocp.P.pack(vals), X.pack(xv)
 
     def _ped_obstacle_lines(self, ocp, peds, pvel_ws, pxy_ws, radii) -> np.ndarray:
         """Static ORCA half-planes of each pedestrian at the warm-start states of steps 1..K-1 (envs.orca)."""

@@ -12,9 +12,12 @@ Input bounds and the per-step change limits ``|v_k - v_{k-1}| <= dv``,
 ``|omega_k - omega_{k-1}| <= domega`` (with ``v_{-1}, omega_{-1}`` the current ones)
 are hard linear constraints (always feasible).  Collision constraints are soft
 (facts 5.1): for every step ``k = 1..K`` and pedestrian ``i``
-``|p_r^k - p_i^k|^2 + s >= (r_r + r_i + buffer)^2``, and for every static segment
-slot ``|p_r^k - seg|^2 + s >= (r_r + buffer)^2`` (a capsule), each slack ``s >= 0``
-penalised by ``w1 s + w2 s^2``.  Cost (facts 5.1, "point_stab")::
+``d_ik^2 + s >= (r_r + r_i + buffer)^2``, where ``d_ik`` is the smallest distance
+over the step's straight-line motions of both (``swept_collision``, the simulator's
+collision test; otherwise the end-of-step distance ``|p_r^k - p_i^k|`` of the
+original), and for every static segment slot ``|p_r^k - seg|^2 + s >= (r_r + buffer)^2``
+(a capsule), each slack ``s >= 0`` penalised by ``w1 s + w2 s^2``.  Cost (facts 5.1,
+"point_stab")::
 
     sum_{k=1}^{K-1} 0.5 q |p_r^k - g|^2 + 0.5 q_T |p_r^K - g|^2 + sum_k 0.5 r omega_k^2 + slack penalties
 
@@ -22,30 +25,42 @@ Lower level (``human_model="kkt"``): pedestrian ``i``'s velocity at step ``k`` i
 solution of its ORCA choice written as a small QP (facts 5.1)::
 
     min_{v, xi}  |v - v_pref|^2 + w_xi xi^2
-    s.t.  det(d_l, q_l - v) - xi <= 0      for every agent half-plane l (other pedestrians, robot)
-          det(d_o, q_o - v)      <= 0      for every static-obstacle half-plane o (hard)
-          |v|^2 <= v_max^2
+    s.t.  g_l = det(d_l, q_l - v) - xi <= 0   for every agent half-plane l (other pedestrians, robot)
+          g_o = det(d_o, q_o - v)      <= 0   for every static-obstacle half-plane o (hard)
+          g_s = |v|^2 - v_max^2        <= 0
 
 where ``(q_l, d_l)`` is :func:`agent_orca_line_sym` (the symbolic twin of
 :func:`envs.orca.agent_orca_line`) of the predicted positions and velocities at step
 ``k``, ``v_pref = (g_i - p_i^k) / max(|g_i - p_i^k|, 1)`` (CrowdNav's rule, as the
 simulator's pedestrians), and a half-plane is dropped when the neighbour is farther
-than ``neighbor_dist`` (RVO2's neighbour range).  The QP is convex, so it is replaced
+than ``neighbor_dist`` (RVO2's neighbour range; ``max_neighbors`` = 10 is never
+binding with at most 10 observed pedestrians).  The QP is convex, so it is replaced
 by its KKT conditions: decision variables ``(v, xi, lambda_l, mu)`` with
 
 * stationarity ``2 (v - v_pref) + sum_l lambda_l (d_l,y, -d_l,x) + 2 mu v = 0`` and
   ``2 w_xi xi - sum_{agent l} lambda_l = 0``;
-* primal feasibility ``g_l <= 0``, dual feasibility ``lambda, mu >= 0``;
-* relaxed complementarity ``-lambda_l g_l <= rho`` (facts: rho = 1e-10).
+* complementarity with relaxation ``rho``, either ``complementarity="fb"`` (default):
+  the smoothed Fischer-Burmeister equation ``lambda - g - sqrt(lambda^2 + g^2 + 2 rho) = 0``,
+  which holds iff ``lambda > 0, -g > 0, lambda (-g) = rho`` (facts 5.1's "lambda g = rho"
+  with dual and primal feasibility, as one smooth equation; no bounds needed); or
+  ``"relaxed"``: ``g <= 0``, ``lambda >= 0`` and ``-lambda g <= rho``.
 
 The pedestrians' velocities at step 0 depend only on the current state (positions and
 velocities of everybody, the robot's included), not on the plan; they are computed
 exactly with :func:`envs.orca.orca_velocities` and enter as parameters, so the KKT
 block covers steps ``1..K-1``.  Pedestrian positions are ``p^{k+1} = p^k + dt v^k``.
-With ``shared_slack`` the large ``w_xi`` makes the QP approximate RVO2's
+The large shared slack weight ``w_xi`` makes the QP approximate RVO2's
 linearProgram3 (smallest largest violation) when the half-planes are infeasible;
 when they are feasible the QP's optimum differs from linearProgram2's by
-``<= violation / (1 + w_xi)`` (the slack absorbs that share).
+``violation / (1 + w_xi)`` along an active line (the slack absorbs that share).
+
+Pedestrian-pedestrian half-planes (``ped_lines``): ``"symbolic"`` builds every line
+from the predicted states (the original; the Hessian then has ~7e5 instructions for
+10 pedestrians and a solve takes ~200-400 ms); ``"frozen"`` (default) takes them from
+the numeric ORCA response to the warm-start plan (parameters ``ped_plines``), while the
+robot's half-plane in every pedestrian's problem stays symbolic, so the pedestrians'
+reaction to the plan is still exact to first order; the lines between pedestrians are
+exact at the warm start (and at step 1 in any case, where they do not depend on the plan).
 
 ``human_model="given"``: the pedestrians' positions ``p^1..p^K`` are parameters (a
 numeric ORCA rollout without the robot, or constant velocity): a plain MPC.
@@ -54,6 +69,12 @@ Static half-planes of the pedestrians (``n_ped_obstacle_lines`` slots per pedest
 and step) are numeric parameters computed by :mod:`envs.orca` at the warm-start
 rollout's states; they are not re-derived symbolically (a simplification: RVO2's
 obstacle-line algorithm has many branches and the lines barely move over 1 s).
+
+Solver: IPOPT (MUMPS) with an iteration cap.  The ORCA geometry has kinks (branch
+switches), where the dual infeasibility need not vanish, so IPOPT's "acceptable"
+test looks only at the constraint violation, the complementarity and the objective
+change; an iterate stopped by the cap is accepted when its largest constraint
+violation is below ``accept_violation`` (``OcpResult.capped``).
 """
 
 from __future__ import annotations
@@ -68,6 +89,8 @@ import numpy as np
 
 #: Replaces a masked-off inequality ``g <= 0`` (always satisfied; complementarity forces lambda = 0).
 INACTIVE_G = -1.0
+#: How the pedestrian-pedestrian half-planes of the lower level are built (see SicnavOCP).
+PED_LINE_MODES = ("symbolic", "frozen")
 #: Guard inside square roots (the branch is masked when it would be negative).
 SQRT_EPS = 1e-12
 
@@ -86,9 +109,9 @@ def agent_orca_line_sym(rel_position, rel_velocity, own_velocity, combined_radiu
     """CasADi version of :func:`envs.orca.agent_orca_line` (RVO2 ``Agent.cpp``, facts 6.2 step 3).
 
     Same inputs and definitions (``p = p_B - p_A``, ``v = v_A - v_B``, ``R``, ``tau``,
-    ``dt``; ``tau`` and ``dt`` may be numbers or symbols); every branch (cut-off circle, left / right leg, overlap with horizon
-    ``dt``) is written with ``if_else`` so the result is piecewise differentiable in
-    the positions and velocities.  Inputs are 2-vectors of ``SX``/``MX``/``DM`` (or
+    ``dt``; ``tau`` and ``dt`` may be numbers or symbols); every branch (cut-off
+    circle, left / right leg, overlap with horizon ``dt``) is written with ``if_else``
+    so the result is piecewise differentiable in the positions and velocities.  Inputs are 2-vectors of ``SX``/``MX``/``DM`` (or
     numpy) and a scalar ``R``; returns ``(point, direction)`` as 2x1 CasADi vectors.
     The overlap case's degenerate ``w = 0`` falls back to ``-p / |p|`` as in the
     numpy reference.
@@ -167,15 +190,22 @@ class OcpSettings:
     slack_weight_l1: float = 1e4
     slack_weight_l2: float = 1e6
     collision_buffer: float = 0.03  # facts 5.1: 0.02 buffer + 0.01
+    swept_collision: bool = True  # pedestrian discs on the swept motion of each step (the simulator's test)
     orca_time_horizon: float = 2.0
     orca_neighbor_dist: float = 10.0
     orca_radius_margin: float = 0.01
     orca_slack_weight: float = 1e4
-    complementarity_relax: float = 1e-10
-    max_iter: int = 100
+    complementarity_relax: float = 1e-8
+    complementarity: str = "fb"  # "fb": smoothed Fischer-Burmeister; "relaxed": g <= 0, lambda >= 0, -lambda g <= rho
+    max_iter: int = 40
     tol: float = 1e-6
-    acceptable_tol: float = 1e-3
-    acceptable_iter: int = 5
+    #: "acceptable" = primal feasible (constraint violation), complementarity and objective settled for
+    #: ``acceptable_iter`` iterations, whatever the dual infeasibility (the ORCA geometry has kinks).
+    acceptable_constr_viol_tol: float = 1e-5
+    acceptable_obj_change_tol: float = 1e-3
+    acceptable_iter: int = 3
+    #: an iterate left by the iteration cap is accepted when its constraint violation is below this
+    accept_violation: float = 1e-4
     max_cpu_time: float = 1e6
 
 
@@ -192,14 +222,14 @@ class _Layout:
         self.size += n
 
     def view(self, vec, name: str):
-        """``vec[name]`` reshaped (row-major) as a nested list of scalar expressions / numpy array."""
-        sl, shape = self.slices[name]
+        """The flat slice ``vec[name]`` (row-major order of its shape)."""
+        sl, _ = self.slices[name]
         return vec[sl.start:sl.stop]
 
     def pack(self, values: dict) -> np.ndarray:
         out = np.zeros(self.size)
         for name, (sl, shape) in self.slices.items():
-            if name in values:
+            if values.get(name) is not None and sl.stop > sl.start:
                 out[sl] = np.asarray(values[name], dtype=np.float64).reshape(-1)
         return out
 
@@ -220,8 +250,11 @@ class OcpResult:
     status: str
     iterations: int
     solve_ms: float
+    solve_cpu_ms: float
     max_slack: float
     objective: float
+    violation: float = 0.0  # largest constraint / bound violation of x
+    capped: bool = False  # stopped by the iteration cap but accepted (violation <= accept_violation)
 
 
 class SicnavOCP:
@@ -235,9 +268,13 @@ class SicnavOCP:
     """
 
     def __init__(self, settings: OcpSettings, n_humans: int, n_segments: int = 0, human_model: str = "kkt",
-                 n_ped_obstacle_lines: int = 0, solver: str = "ipopt"):
+                 n_ped_obstacle_lines: int = 0, ped_lines: str = "symbolic", solver: str = "ipopt"):
         if human_model not in ("kkt", "given"):
             raise ValueError(f"human_model must be 'kkt' or 'given', got {human_model!r}")
+        if ped_lines not in PED_LINE_MODES:
+            raise ValueError(f"ped_lines must be one of {PED_LINE_MODES}, got {ped_lines!r}")
+        self.frozen = ped_lines == "frozen"
+        self.ped_lines = ped_lines
         if int(n_humans) < 0 or int(n_segments) < 0 or int(n_ped_obstacle_lines) < 0:
             raise ValueError("n_humans, n_segments and n_ped_obstacle_lines must be >= 0")
         self.s = settings
@@ -261,12 +298,14 @@ class SicnavOCP:
         P.add("r_robot", (1,))
         P.add("ped_r", (H,))
         P.add("seg", (S, 5))  # ax, ay, bx, by, active
+        P.add("ped_p0", (H, 2))  # current positions
         if self.human_model == "kkt":
-            P.add("ped_p0", (H, 2))
             P.add("ped_vel0", (H, 2))  # step-0 ORCA velocities (numeric, plan independent)
             P.add("ped_goal", (H, 2))
             P.add("ped_vmax", (H,))
             P.add("ped_olines", (H, max(K - 1, 0), M, 5))  # qx, qy, dx, dy, active
+            if self.frozen:
+                P.add("ped_plines", (H, max(K - 1, 0), max(H - 1, 0), 5))  # frozen pedestrian-pedestrian lines
         else:
             P.add("ped_traj", (H, K, 2))
         X = _Layout()
@@ -344,6 +383,7 @@ class SicnavOCP:
             pgoal = pv("ped_goal")
             vmax = pv("ped_vmax")
             olines = pv("ped_olines")
+            plines = pv("ped_plines") if self.frozen else None
             hv = xv("hv") if self.kkt else None
             hxi = xv("hxi") if self.kkt else None
             hmu = xv("hmu") if self.kkt else None
@@ -376,11 +416,20 @@ class SicnavOCP:
                     pi_k = ped_pos[i][k - 1]
                     vi_k = ped_vel[i][k - 1]
                     others = []
+                    gl, grad = [], []
                     for j in range(H):
-                        if j != i:
+                        if j == i:
+                            continue
+                        if self.frozen:
+                            jj = j if j < i else j - 1
+                            b = ((j_kk * (H - 1)) + jj) * 5
+                            qx, qy, dx, dy, act = (plines[b + c] for c in range(5))
+                            val = dx * (qy - v[1]) - dy * (qx - v[0]) - xi
+                            gl.append(act * val + (1 - act) * INACTIVE_G)
+                            grad.append((act * dy, -act * dx))
+                        else:
                             others.append((ped_pos[j][k - 1], ped_vel[j][k - 1], ped_r[j]))
                     others.append((robot_pos[k - 1], robot_vel[k - 1], r_robot))
-                    gl, grad = [], []
                     for (pj, vj, rj) in others:
                         rel_p = pj - pi_k
                         q, d = agent_orca_line_sym(rel_p, vi_k - vj, vi_k, ped_r[i] + rj + 2 * margin, tau, dt)
@@ -405,19 +454,35 @@ class SicnavOCP:
                     add(sy, 0.0, 0.0)
                     add(2 * w_xi * xi - ca.sum1(ca.vcat(lam[:H])), 0.0, 0.0)
                     gspeed = ca.dot(v, v) - vmax[i] ** 2
-                    for l in range(L):
-                        add(gl[l], -ca.inf, 0.0)
-                    add(gspeed, -ca.inf, 0.0)
-                    for l in range(L):
-                        add(-lam[l] * gl[l], -ca.inf, rho)
-                    add(-mu * gspeed, -ca.inf, rho)
+                    pairs = list(zip(lam, gl)) + [(mu, gspeed)]
+                    if s.complementarity == "fb":
+                        # smoothed Fischer-Burmeister: a + b = sqrt(a^2 + b^2 + 2 rho) <=> a, b > 0, a b = rho
+                        for lam_l, g_l in pairs:
+                            add(lam_l - g_l - ca.sqrt(lam_l ** 2 + g_l ** 2 + 2 * rho), 0.0, 0.0)
+                    else:
+                        for lam_l, g_l in pairs:
+                            add(g_l, -ca.inf, 0.0)
+                        for lam_l, g_l in pairs:
+                            add(-lam_l * g_l, -ca.inf, rho)
                     g_kkt.append(gl)
 
         # collision constraints (soft)
         buf = float(s.collision_buffer)
+        p_start = pv("ped_p0")
         for k in range(K):
             for i in range(H):
-                dp = robot_pos[k] - ped_pos[i][k]
+                r1 = robot_pos[k] - ped_pos[i][k]
+                if s.swept_collision:
+                    # the simulator's test: both move on straight lines over the step, so the smallest
+                    # distance is from the origin to the segment r0 -> r1 of relative positions
+                    rp0 = ca.vcat([x0[0], x0[1]]) if k == 0 else robot_pos[k - 1]
+                    pp0 = ca.vcat([p_start[2 * i], p_start[2 * i + 1]]) if k == 0 else ped_pos[i][k - 1]
+                    r0 = rp0 - pp0
+                    dr = r1 - r0
+                    t = ca.fmin(ca.fmax(-ca.dot(r0, dr) / ca.fmax(ca.dot(dr, dr), 1e-12), 0.0), 1.0)
+                    dp = r0 + t * dr
+                else:
+                    dp = r1
                 add(ca.dot(dp, dp) - (r_robot + ped_r[i] + buf) ** 2 + s_disc[k * H + i], 0.0, ca.inf)
             for j in range(S):
                 a = ca.vcat([seg[5 * j], seg[5 * j + 1]])
@@ -447,7 +512,9 @@ class SicnavOCP:
         sl = X.slices["u"][0]
         lbx[sl.start:sl.stop:2], ubx[sl.start:sl.stop:2] = s.v_min, s.v_max
         lbx[sl.start + 1:sl.stop:2], ubx[sl.start + 1:sl.stop:2] = -s.omega_max, s.omega_max
-        for name in ("s_disc", "s_seg") + (("hmu", "hlam") if self.kkt else ()):
+        # lambda, mu >= 0 is implied by the Fischer-Burmeister equation; bounds only for "relaxed"
+        duals = ("hmu", "hlam") if self.kkt and s.complementarity == "relaxed" else ()
+        for name in ("s_disc", "s_seg") + duals:
             sl = X.slices[name][0]
             lbx[sl] = 0.0
         self.lbx, self.ubx = lbx, ubx
@@ -457,7 +524,10 @@ class SicnavOCP:
         if solver == "ipopt":
             opts["ipopt"] = {
                 "print_level": 0, "max_iter": int(s.max_iter), "tol": float(s.tol),
-                "acceptable_tol": float(s.acceptable_tol), "acceptable_iter": int(s.acceptable_iter),
+                "acceptable_tol": 1e8, "acceptable_dual_inf_tol": 1e10,
+                "acceptable_constr_viol_tol": float(s.acceptable_constr_viol_tol),
+                "acceptable_compl_inf_tol": 1e-3, "acceptable_obj_change_tol": float(s.acceptable_obj_change_tol),
+                "acceptable_iter": int(s.acceptable_iter),
                 "max_cpu_time": float(s.max_cpu_time), "sb": "yes", "linear_solver": "mumps",
                 "mu_strategy": "adaptive",
             }
@@ -468,6 +538,7 @@ class SicnavOCP:
         self._traj = ca.Function("traj", [x, p], [ca.hcat(robot_pos).T,
                                                    ca.hcat(ped_flat).T if ped_flat else ca.DM.zeros(0, 2)])
         self._slack_fn = ca.Function("slack", [x], [ca.mmax(slacks) if slacks.numel() else ca.DM(0.0)])
+        self._g_fn = ca.Function("g", [x, p], [G])
 
     # -- solve ----------------------------------------------------------------------------
     def trajectories(self, x: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -484,14 +555,73 @@ class SicnavOCP:
             sl = self.X.slices["u"][0]
             lbx[sl] = ubx[sl] = np.asarray(fixed_controls, dtype=np.float64).reshape(-1)
         x_init = np.clip(np.asarray(x_init, dtype=np.float64), lbx, ubx)
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         sol = self.solver(x0=x_init, p=params, lbx=lbx, ubx=ubx, lbg=self.lbg, ubg=self.ubg)
-        ms = 1e3 * (time.perf_counter() - t0)
+        ms, cpu_ms = 1e3 * (time.perf_counter() - t0), 1e3 * (time.process_time() - c0)
         st = self.solver.stats()
         status = str(st.get("return_status", ""))
         x = np.asarray(sol["x"], dtype=np.float64).reshape(-1)
-        ok = status in ("Solve_Succeeded", "Solved_To_Acceptable_Level") and bool(np.all(np.isfinite(x)))
+        violation = self.violation(x, params, lbx, ubx)
+        converged = status in ("Solve_Succeeded", "Solved_To_Acceptable_Level")
+        capped = not converged and violation <= self.s.accept_violation
+        ok = (converged or capped) and bool(np.all(np.isfinite(x)))
         robot_xy, ped_xy = self.trajectories(x, params)
         return OcpResult(x=x, controls=self.X.unpack(x, "u"), robot_xy=robot_xy, ped_xy=ped_xy, success=ok,
-                         status=status, iterations=int(st.get("iter_count", -1)), solve_ms=ms,
-                         max_slack=float(self._slack_fn(x)), objective=float(sol["f"]))
+                         status=status, iterations=int(st.get("iter_count", -1)), solve_ms=ms, solve_cpu_ms=cpu_ms,
+                         max_slack=float(self._slack_fn(x)), objective=float(sol["f"]), violation=violation,
+                         capped=bool(capped))
+
+    def violation(self, x: np.ndarray, params: np.ndarray, lbx=None, ubx=None) -> float:
+        """Largest violation of the constraints and bounds at ``x`` (inf when not finite)."""
+        lbx = self.lbx if lbx is None else lbx
+        ubx = self.ubx if ubx is None else ubx
+        g = np.asarray(self._g_fn(x, params), dtype=np.float64).reshape(-1)
+        if not (np.all(np.isfinite(g)) and np.all(np.isfinite(x))):
+            return math.inf
+        viol = 0.0
+        if g.size:
+            viol = max(viol, float(np.max(np.maximum(self.lbg - g, 0.0))), float(np.max(np.maximum(g - self.ubg, 0.0))))
+        if x.size:
+            viol = max(viol, float(np.max(np.maximum(lbx - x, 0.0))), float(np.max(np.maximum(x - ubx, 0.0))))
+        return viol
+
+
+class NumericOrcaLines:
+    """All pairwise ORCA half-planes of a crowd at once, evaluated with :func:`agent_orca_line_sym`.
+
+    ``__call__(pos [n, 2], vel [n, 2], radii [n])`` returns ``[n, n-1, 5]`` rows
+    ``(qx, qy, dx, dy, active)`` for agent ``i`` and every other agent ``j`` in index
+    order (``j != i``); ``active`` is 1 when ``|p_j - p_i| < neighbor_dist``.  Radii are
+    physical, ``radius_margin`` is added to each (as :func:`envs.orca.orca_velocities`).
+    """
+
+    def __init__(self, time_horizon: float, dt: float, neighbor_dist: float, radius_margin: float):
+        self.tau, self.dt = float(time_horizon), float(dt)
+        self.nd_sq = float(neighbor_dist) ** 2
+        self.margin = float(radius_margin)
+        p, v, va = ca.SX.sym("p", 2), ca.SX.sym("v", 2), ca.SX.sym("va", 2)
+        R = ca.SX.sym("R")
+        q, d = agent_orca_line_sym(p, v, va, R, self.tau, self.dt)
+        self._f = ca.Function("orca_line", [p, v, va, R], [ca.vcat([q, d])])
+        self._maps: dict[int, ca.Function] = {}
+
+    def __call__(self, pos: np.ndarray, vel: np.ndarray, radii: np.ndarray) -> np.ndarray:
+        n = pos.shape[0]
+        out = np.zeros((n, max(n - 1, 0), 5))
+        if n < 2:
+            return out
+        ii, jj = np.nonzero(~np.eye(n, dtype=bool))  # row-major: for each i, j != i ascending
+        m = ii.shape[0]
+        if m not in self._maps:
+            self._maps[m] = self._f.map(m)
+        rel_p = pos[jj] - pos[ii]
+        rel_v = vel[ii] - vel[jj]
+        R = radii[ii] + radii[jj] + 2 * self.margin
+        res = np.asarray(self._f_map(m)(rel_p.T, rel_v.T, vel[ii].T, R[None, :])).T  # (m, 4)
+        act = (np.sum(rel_p ** 2, axis=1) < self.nd_sq).astype(np.float64)
+        out.reshape(m, 5)[:, :4] = res
+        out.reshape(m, 5)[:, 4] = act
+        return out
+
+    def _f_map(self, m: int) -> ca.Function:
+        return self._maps[m]

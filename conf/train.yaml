@@ -17,8 +17,8 @@ grad_clip: 1.0
 ema_decay: 0.995
 ema_start: 1000          # the EMA is an exact copy of the weights before this step
 dropout:                 # structured conditioning dropout (sogudiff-facts 4.5), one draw per sample
-  union: {null: 0.10, scene: 0.10, axis: 0.05, full: 0.60}    # axis: each of the four scene + axis i masks
-  joint: {null: 0.10, scene: 0.10, full: 0.80}
+  union: {"null": 0.10, scene: 0.10, axis: 0.05, full: 0.60}    # axis: each of the four scene + axis i masks
+  joint: {"null": 0.10, scene: 0.10, full: 0.80}
 diffusion:
   num_train_timesteps: 100
   beta_schedule: squaredcos_cap_v2
@@ -32,7 +32,7 @@ norm_samples: 100000     # demonstrations used for the z-score statistics
 seed: 0
 split_seed: 42
 device: auto             # auto | cpu | cuda | cuda:N
-threads: 2               # CPU intra-op threads
+threads: 1               # CPU intra-op threads (1 is fastest for these small ops; on a busy 2-core box 2 threads were 6x slower)
 resume: true             # continue from out_dir/last.pt when it exists
 progress: true
 

@@ -19,7 +19,7 @@ from planners.sogudiff.runtime import GuidedSampler
 
 CONF = Path(__file__).resolve().parents[1] / "conf" / "sogudiff_model"
 TINY = dict(name="tiny", token_dim=32, encoder_ff=64, map_channels=(8, 16), channels=(16, 32), attention_levels=(1,),
-            time_embed_dim=32, time_freq_dim=16)
+            up_attention_levels=(0, 1), time_embed_dim=32, time_freq_dim=16)
 
 
 def tiny_model(seed=0, **kw) -> SoGuDiffModel:
@@ -59,7 +59,7 @@ def test_shipped_configs_build_and_paper_size_matches_facts():
     sizes = {}
     for name in ("default", "paper"):
         cfg = ModelConfig.from_dict(yaml.safe_load((CONF / f"{name}.yaml").read_text()))
-        assert cfg.name == name and cfg.num_tokens == 65
+        assert cfg.name == name and cfg.num_tokens == {"default": 32, "paper": 65}[name]
         sizes[name] = sum(p.numel() for p in SoGuDiffModel(cfg).parameters())
     assert 15e6 < sizes["paper"] < 30e6  # facts 4.3: ~20 M trainable parameters
     assert sizes["default"] < 1.5e6
@@ -80,7 +80,7 @@ def test_config_errors_name_the_key():
 @pytest.mark.parametrize("kw", [{}, dict(skip_style="diffusers", skip_merge="concat", self_attention=True,
                                          feed_forward=True, transformer_proj=True, norm="group", patch=1,
                                          time_modulation="add", upsample_conv=True, mid_resnets=2, layers_per_block=2,
-                                         attention_levels=(0, 1), attention_heads=2)])
+                                         attention_levels=(0, 1), up_attention_levels=None, attention_heads=2)])
 def test_forward_shape(kw):
     model = tiny_model(**kw)
     b = 3
@@ -232,6 +232,28 @@ def test_sample_rejects_bad_style_and_cond():
         sampler.sample(dict(cond, obstacles=np.zeros((1, 8, 4))), np.zeros((1, 4)), seed=0)
     with pytest.raises(ValueError, match="backend"):
         GuidedSampler(tiny_checkpoint(), backend="tensorrt")
+
+
+@pytest.mark.parametrize("kw", [{}, dict(attention_heads=2, time_modulation="add", upsample_conv=True, mid_resnets=2,
+                                         attention_levels=(0, 1), patch=1)])
+def test_fused_runtime_matches_torch(kw):
+    """The numba kernel (whole DDIM loop in one call) reproduces the torch path: max deviation below
+    1e-4 of the trajectory scale (float32 and a polynomial exp with relative error < 2e-7)."""
+    ck = tiny_checkpoint(seed=12, **kw)
+    ck.norm_stats = NormStats(np.array([0.6, 0.0]), np.array([0.5, 0.3]), np.zeros(2), np.ones(2), np.ones(2),
+                              np.full(2, 2.0), np.zeros(4), np.full(4, 1.5))
+    cond, style = scene_batch(3), np.array([[0.3, -0.6, 0, 0], [0, 0, 0, 0], [1, 1, -1, -1]])
+    for mode, w_s in (("per_axis", 1.0), ("per_axis", 1.5), ("joint", 1.0)):
+        kw2 = dict(num_samples=4, ddim_steps=6, threads=1, mode=mode, scene_weight=w_s)
+        ref = GuidedSampler(ck, backend="torch", **kw2).sample(cond, style, seed=5)
+        fast = GuidedSampler(ck, backend="fused", **kw2).sample(cond, style, seed=5)
+        assert fast.shape == ref.shape == (3, 4, 32, 2)
+        np.testing.assert_allclose(fast, ref, atol=1e-4 * (1 + np.abs(ref).max()))
+
+
+def test_fused_runtime_rejects_unsupported_configs():
+    with pytest.raises(ValueError, match="backend='fused' does not support.*norm='group'.*use backend='torch'"):
+        GuidedSampler(tiny_checkpoint(norm="group"), backend="fused")
 
 
 def test_onnx_runtime_matches_torch():

@@ -7,4 +7,4 @@ name: table1_baselines
 hydra:
   sweeper:
     params:
-      planner: sfm,orca
+      +variant: sfm,orca,sicnav,sicnav_nonreactive,sicnav_np,mpc_cvmm

@@ -10,10 +10,12 @@ encoder_heads: 4
 encoder_ff: 512
 map_channels: [32, 64]
 map_groups: 8
+map_convs: 3
 patch: 1
 channels: [64, 128, 256]
 layers_per_block: 3
 attention_levels: [0, 1, 2]
+up_attention_levels: null
 attention_heads: 8
 self_attention: true
 feed_forward: true

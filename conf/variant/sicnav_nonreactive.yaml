@@ -1,0 +1,8 @@
+# @package _global_
+# SICNav with the lower level predicting the pedestrians' ORCA among themselves only (they ignore the
+# robot, as in our simulator); no KKT needed for the robot's half-plane.
+defaults:
+  - override /planner: sicnav
+planner:
+  robot_in_lower_level: false
+label: sicnav (non-reactive lower level)
