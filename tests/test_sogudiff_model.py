@@ -65,6 +65,10 @@ def test_shipped_configs_build_and_paper_size_matches_facts():
     assert sizes["default"] < 1.5e6
 
 
+def test_dataclass_defaults_are_the_default_config():
+    assert ModelConfig() == ModelConfig.from_dict(yaml.safe_load((CONF / "default.yaml").read_text()))
+
+
 def test_config_errors_name_the_key():
     with pytest.raises(ValueError, match="unknown key.*widht"):
         ModelConfig.from_dict({"widht": 3})

@@ -12,7 +12,7 @@ import pytest
 import torch
 from hydra import compose, initialize_config_dir
 
-from planners.sogudiff.dataset import DemoDataset, EpochSampler, NormStats
+from planners.sogudiff.dataset import DemoDataset, EpochSampler
 from planners.sogudiff.model import load_checkpoint
 from planners.sogudiff.runtime import GuidedSampler
 from planners.sogudiff.train import MASK_NAMES, Trainer, draw_masks, lr_factor, mask_probabilities, train
@@ -30,7 +30,8 @@ def synthetic_demo(rng, style, has_ped):
     the end is ``-0.6 * s_pass`` (pass +1 = right-hand side = -y) and its size grows with ``s_prox``;
     ``s_yield`` slows the robot down (25 % at +1).  Returns traj [32, 2], start, goal, obstacles, mask."""
     goal = np.array([rng.uniform(3.0, 6.0), rng.uniform(-0.5, 0.5)])
-    v = rng.uniform(0.7, 1.0) * (1.0 - 0.25 * style[2])
+    v0 = rng.uniform(0.7, 1.0)
+    v = v0 * (1.0 - 0.25 * style[2])
     t = np.arange(32) * 0.05
     d = goal / np.linalg.norm(goal)
     n = np.array([-d[1], d[0]])
@@ -50,7 +51,7 @@ def synthetic_demo(rng, style, has_ped):
         obstacles[j] = [rng.uniform(-3, 4), rng.choice([-1, 1]) * rng.uniform(2.5, 4.0), rng.normal(0, 0.5),
                         rng.normal(0, 0.5)]
         mask[j] = True
-    start = np.array([v, 0.0])
+    start = np.array([v0, 0.0])  # the start state does not reveal the style
     return traj, start, goal, obstacles, mask
 
 
@@ -258,7 +259,8 @@ def test_config_errors(data_dir, tmp_path):
 @pytest.mark.slow
 def test_style_steering_on_synthetic_data(data_dir, tmp_path):
     """After a short CPU run on the synthetic data, per-axis guidance moves the samples the right way:
-    pass +1 ends to the right (-y) of pass -1, and prox +1 keeps a larger lateral offset than prox -1."""
+    pass +1 ends to the right (-y) of pass -1, prox +1 keeps a larger lateral offset than prox -1, and
+    yield +1 travels less far than yield -1."""
     cfg = make_cfg(data_dir, tmp_path / "style", "steps=1500", "batch_size=64", "val_every=1500", "save_every=1500",
                    "log_every=100", "warmup_steps=100", "lr=1e-3", "ema_start=500", "ema_decay=0.99")
     train(cfg)
@@ -271,10 +273,14 @@ def test_style_steering_on_synthetic_data(data_dir, tmp_path):
     cond = {"start": np.array([[0.85, 0]]), "goal": np.array([[4.5, 0.0]]), "obstacles": obst, "obstacle_mask": mask,
             "map": np.zeros((1, 50, 50)), "has_map": np.zeros(1, bool)}
 
-    def end_y(style):
-        return float(sampler.sample(cond, np.array([style]), seed=1)[0, :, -1, 1].mean())
+    def end(style):
+        return sampler.sample(cond, np.array([style]), seed=1)[0, :, -1].mean(0)  # mean end point (x, y)
 
-    right, left = end_y([0, 1, 0, 0]), end_y([0, -1, 0, 0])
-    close, far = end_y([-1, 0, 0, 0]), end_y([1, 0, 0, 0])
-    assert right < left - 0.4, (right, left)       # data: -0.6 vs +0.6
-    assert far > close + 0.2, (far, close)         # data: 0.63 vs 0.07
+    right, left = end([0, 1, 0, 0])[1], end([0, -1, 0, 0])[1]
+    close, far = end([-1, 0, 0, 0])[1], end([1, 0, 0, 0])[1]
+    slow, fast = end([0, 0, 1, 0])[0], end([0, 0, -1, 0])[0]
+    print(f"\nend y: pass +1 {right:.2f}, pass -1 {left:.2f} (data -0.6, +0.6); prox -1 {close:.2f}, prox +1 "
+          f"{far:.2f} (data 0.07, 0.63); end x: yield +1 {slow:.2f}, yield -1 {fast:.2f} (data 0.99, 1.65)")
+    assert right < left - 0.4, (right, left)
+    assert far > close + 0.2, (far, close)
+    assert slow < fast - 0.15, (slow, fast)

@@ -13,7 +13,7 @@ map_channels: [16, 32]
 map_groups: 8
 map_convs: 4            # 4x4 = 16 map tokens (the paper: 3 convs, 7x7 = 49); halves the encoder cost
 patch: 2
-channels: [32, 48, 64]
+channels: [32, 64, 96]
 layers_per_block: 1
 attention_levels: [2]          # down path: the conditioning enters at the coarsest level...
 up_attention_levels: [1, 2]    # ...and in the up path; everything before it runs once per candidate

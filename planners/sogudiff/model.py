@@ -4,8 +4,9 @@ Two parts:
 
 * :class:`ConditionEncoder` maps the scene c (start (v0, omega0), goal, 10
   pedestrian slots with a validity mask, a 50x50 occupancy crop or the null map)
-  and the style s (four per-axis tokens, each with its own learned null) to 65
-  tokens, processed jointly by a small pre-norm transformer encoder.  A
+  and the style s (four per-axis tokens, each with its own learned null) to
+  tokens (65 with the facts' 7x7 map tokens, 32 with the default's 4x4),
+  processed jointly by a small pre-norm transformer encoder.  A
   *conditioning variant* says which token groups are kept: ``scene_keep [B]``
   (False = scene dropped: start/goal/pedestrians replaced by their learned null
   tokens and the map by the null map) and ``style_keep [B, 4]`` (False = that
@@ -26,8 +27,10 @@ candidate instead of once per candidate and variant (``variants`` argument of
 :meth:`ConditionalUNet1D.forward`).
 
 Two sizes are configured in ``conf/sogudiff_model/``: ``paper`` (the facts'
-~20 M-parameter network, for GPUs) and ``default`` (scaled down for a 2-core CPU,
-see the README section of this package for the latency budget).
+network, 22 M parameters, for GPUs) and ``default`` (0.68 M parameters, scaled
+down for a 2-core CPU; the latency budget is in :mod:`planners.sogudiff.runtime`).
+The checkpoint format (EMA weights, config, normalisation statistics, code version)
+is at the end of this module.
 """
 
 from __future__ import annotations
@@ -35,7 +38,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass, field
-from typing import Optional, Sequence
+from typing import Optional
 
 import torch
 import torch.nn.functional as F
@@ -52,7 +55,8 @@ HORIZON = 32
 
 @dataclass
 class ModelConfig:
-    """Every size of the network.  ``paper`` = the facts' values (sogudiff-facts 4.2-4.3)."""
+    """Every size of the network; the defaults are ``conf/sogudiff_model/default.yaml``, ``paper.yaml`` holds the
+    facts' values (sogudiff-facts 4.2-4.3)."""
 
     name: str = "default"
     horizon: int = HORIZON
@@ -63,12 +67,14 @@ class ModelConfig:
     encoder_ff: int = 128
     map_channels: tuple = (16, 32)  # the CNN's first two widths; the third is token_dim
     map_groups: int = 8
+    map_convs: int = 4  # stride-2 convolutions of the map CNN: 3 -> 7x7 = 49 tokens (facts), 4 -> 4x4 = 16
     # -- denoiser (facts 4.3)
     patch: int = 2  # waypoints folded into channels before the U-Net (1 = none, as in the paper)
-    channels: tuple = (64, 96, 128)  # block_out_channels, one per level
+    channels: tuple = (32, 64, 96)  # block_out_channels, one per level
     layers_per_block: int = 1
-    attention_levels: tuple = (1, 2)  # levels whose layers cross-attend (the mid block always does)
-    attention_heads: int = 4
+    attention_levels: tuple = (2,)  # levels whose down-path layers cross-attend (the mid block always does)
+    up_attention_levels: Optional[tuple] = (1, 2)  # levels whose up-path layers cross-attend (None: attention_levels)
+    attention_heads: int = 1
     self_attention: bool = False  # BasicTransformerBlock's self-attention over the trajectory
     feed_forward: bool = False  # its GEGLU feed-forward
     transformer_proj: bool = False  # GroupNorm + 1x1 proj_in / proj_out around the attention block
@@ -87,6 +93,8 @@ class ModelConfig:
         self.channels = tuple(int(c) for c in self.channels)
         self.map_channels = tuple(int(c) for c in self.map_channels)
         self.attention_levels = tuple(int(a) for a in self.attention_levels)
+        if self.up_attention_levels is not None:
+            self.up_attention_levels = tuple(int(a) for a in self.up_attention_levels)
         self.validate()
 
     def validate(self) -> None:
@@ -110,6 +118,8 @@ class ModelConfig:
                                                  f"attention_heads={self.attention_heads}")
         if self.token_dim % self.encoder_heads:
             bad("token_dim", self.token_dim, f"a multiple of encoder_heads={self.encoder_heads}")
+        if self.map_convs not in (3, 4):
+            bad("map_convs", self.map_convs, "3 (7x7 map tokens) or 4 (4x4)")
         if len(self.map_channels) != 2:
             bad("map_channels", self.map_channels, "two widths (the third is token_dim)")
         for c in (*self.map_channels, self.token_dim):
@@ -117,6 +127,8 @@ class ModelConfig:
                 bad("map_groups", self.map_groups, f"a divisor of every map CNN width {self.map_channels + (self.token_dim,)}")
         if any(a < 0 or a >= n_levels for a in self.attention_levels):
             bad("attention_levels", self.attention_levels, f"levels in 0..{n_levels - 1}")
+        if self.up_attention_levels is not None and any(a < 0 or a >= n_levels for a in self.up_attention_levels):
+            bad("up_attention_levels", self.up_attention_levels, f"null or levels in 0..{n_levels - 1}")
         if self.layers_per_block < 1:
             bad("layers_per_block", self.layers_per_block, ">= 1")
         if self.skip_style not in ("diffusers", "level"):
@@ -149,13 +161,17 @@ class ModelConfig:
         return {k: (list(v) if isinstance(v, tuple) else v) for k, v in out.items()}
 
     @property
+    def up_levels(self) -> tuple:
+        return self.attention_levels if self.up_attention_levels is None else self.up_attention_levels
+
+    @property
     def num_tokens(self) -> int:
         return 2 + NUM_OBSTACLES + self.map_tokens + NUM_STYLE_AXES
 
     @property
     def map_tokens(self) -> int:
         side = MAP_SIZE
-        for _ in range(3):
+        for _ in range(self.map_convs):
             side = (side + 1) // 2
         return side * side
 
@@ -173,16 +189,19 @@ def _learned(*shape) -> nn.Parameter:
 # Conditioning tokens and encoder
 # ----------------------------------------------------------------------------------------------
 class MapEncoder(nn.Module):
-    """Three stride-2 3x3 convolutions (50 -> 25 -> 13 -> 7) with GroupNorm + SiLU, 7x7 = 49 tokens."""
+    """Stride-2 3x3 convolutions with GroupNorm + SiLU: 50 -> 25 -> 13 -> 7 (49 tokens, the facts), or a
+    fourth one to 4x4 = 16 tokens (``map_convs = 4``)."""
 
     def __init__(self, cfg: ModelConfig):
         super().__init__()
         c1, c2 = cfg.map_channels
         d, g = cfg.token_dim, cfg.map_groups
-        self.cnn = nn.Sequential(
-            nn.Conv2d(1, c1, 3, stride=2, padding=1), nn.GroupNorm(g, c1), nn.SiLU(),
-            nn.Conv2d(c1, c2, 3, stride=2, padding=1), nn.GroupNorm(g, c2), nn.SiLU(),
-            nn.Conv2d(c2, d, 3, stride=2, padding=1), nn.GroupNorm(g, d), nn.SiLU())
+        layers = [nn.Conv2d(1, c1, 3, stride=2, padding=1), nn.GroupNorm(g, c1), nn.SiLU(),
+                  nn.Conv2d(c1, c2, 3, stride=2, padding=1), nn.GroupNorm(g, c2), nn.SiLU(),
+                  nn.Conv2d(c2, d, 3, stride=2, padding=1), nn.GroupNorm(g, d), nn.SiLU()]
+        if cfg.map_convs == 4:
+            layers += [nn.Conv2d(d, d, 3, stride=2, padding=1), nn.GroupNorm(g, d), nn.SiLU()]
+        self.cnn = nn.Sequential(*layers)
         self.proj = nn.Linear(d, d)
         self.pos = _learned(cfg.map_tokens, d)
 
@@ -195,7 +214,9 @@ class MapEncoder(nn.Module):
 class ConditionEncoder(nn.Module):
     """Scene and style tokens (facts 4.2) and the joint transformer encoder.
 
-    Token order: start, goal, 10 pedestrian slots, 49 map tokens, 4 style tokens.
+    Token order: start, goal, 10 pedestrian slots, 49 (or 16) map tokens, 4 style tokens.  Learned
+    nulls: one per start/goal, one per pedestrian slot, 49 (16) null-map tokens (also used when the
+    scene has no map), one per style axis.  Type embeddings are added after null substitution.
     """
 
     def __init__(self, cfg: ModelConfig):
@@ -230,7 +251,8 @@ class ConditionEncoder(nn.Module):
         one variant per scene) says which scene each variant belongs to, so the scene embeddings
         and the map CNN run once per scene.  Returns ``(tokens [B', 65, d], valid [B', 65])`` where
         ``valid`` is the attention key mask (True = attend): padded pedestrian slots are invalid
-        unless the scene is dropped (then every slot holds its null token).
+        unless the scene is dropped (then every slot holds its null token).  Their inputs are
+        zeroed as well, so an absent slot cannot change the output.
         """
         obstacles = torch.where(obstacle_mask[..., None], obstacles, torch.zeros_like(obstacles))
         start_t = self.start_mlp(start)
@@ -277,8 +299,8 @@ class TokenEncoderLayer(nn.Module):
         b, t, d = x.shape
         dh = d // self.heads
         q, k, v = self.qkv(self.norm1(x)).view(b, t, 3, self.heads, dh).permute(2, 0, 3, 1, 4)
-        a = torch.softmax(torch.matmul(q, k.transpose(-1, -2)) * (dh ** -0.5) + key_bias, dim=-1)
-        x = x + self.out(torch.matmul(a, v).transpose(1, 2).reshape(b, t, d))
+        o = F.scaled_dot_product_attention(q, k, v, attn_mask=key_bias)
+        x = x + self.out(o.transpose(1, 2).reshape(b, t, d))
         return x + self.ff2(F.relu(self.ff1(self.norm2(x))))
 
 
@@ -540,7 +562,7 @@ class ConditionalUNet1D(nn.Module):
                         raise ValueError(f"skip_merge = 'add' needs matching widths, got {c_skip} and {c_out}")
                     add("res", ResBlock1D(c, c_out, cfg), skip="add" if takes_skip else None)
                 c = c_out
-                if i in cfg.attention_levels:
+                if i in cfg.up_levels:
                     add("attn", AttentionBlock1D(c, cfg))
             if i > 0:
                 add("up", TemporalConv(c, c, 3) if cfg.upsample_conv else None)

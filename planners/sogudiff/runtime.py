@@ -10,27 +10,54 @@ per scene.  One call runs, for ``B`` scenes::
         eps_hat = sum_v coef_v eps_v           (eq. (2), guidance.guidance_coefficients)
         x = c_x[k] x + c_eps[k] eps_hat        (DDIM, eta = 0)
 
-The whole loop is one :class:`SamplerGraph` module, with everything that depends only on the
-diffusion step (time MLP, per-block modulation, DDIM coefficients) baked in as constants.  Backends:
+Everything that depends only on the diffusion step (time MLP, per-block modulation, DDIM
+coefficients) is computed once per sampler, everything that depends only on the conditioning
+(token encoder, K/V) once per call; the U-Net layers before the first cross-attention see no
+conditioning and run once per candidate rather than once per candidate and variant; the
+unconditional variant is skipped when its coefficient ``1 - w_s`` is zero (w_s = 1), which leaves
+the result unchanged.  Backends (all checked against each other in the tests):
 
-* ``torch``: the module in eager mode (``torch.inference_mode``);
-* ``onnx``: the same module exported once per (batch size, variant set) to ONE ONNX graph (the 20
-  steps unrolled, CFG inside) and run by onnxruntime, so Python and dispatch overhead is paid once
-  per call.  The test suite checks it against the torch backend.
+* ``fused`` (default, CPU): the encoder and K/V in torch, then ONE numba call runs the whole DDIM
+  loop with the CFG combination (:func:`_k_sample`: im2col-free convolutions as one matrix product per
+  layer, fused LayerNorm + FiLM + SiLU, a vectorised float32 exp, no per-operator dispatch).  Lean
+  configs only (the shipped ``default``); numba compiles it once (~30-40 s) and caches it on disk.
+* ``torch``: :class:`SamplerGraph` in eager mode (any config, any device, e.g. the ``paper`` config on
+  a GPU).
+* ``onnx``: :class:`SamplerGraph` exported to ONE ONNX graph (the steps unrolled, CFG inside) and run
+  by onnxruntime; the export costs ~15-50 s per (batch size, variant set) and process.
 
-The conditioning-free prefix of the U-Net runs once per candidate instead of once per candidate and
-variant, and the unconditional variant is skipped when its coefficient ``1 - w_s`` is zero (w_s = 1),
-which leaves the result unchanged.
+Compute budget (2-core Xeon, ``python -m planners.sogudiff.runtime``; B = 1, N = 5, per-axis mode with a
+single-axis style, so 5 of the 6 variants; median of 30 calls, one thread; other jobs were running on
+the machine, load average 2.5-4.5, so the numbers moved by up to +-40 % between runs):
+
+=====================  ======  =========  =====================================  ===================
+U-Net widths           params  MFLOP per  fused: 5 / 10 / 20 DDIM steps          20 steps: torch
+                               sample-fwd                                        eager / onnxruntime
+=====================  ======  =========  =====================================  ===================
+(32, 48, 64)           0.47 M  2.1        7.6 / 18.5 / 22.6 ms (busier: 33 ms)
+(32, 64, 96) default   0.68 M  3.7        13 / 23 / 31-44 ms                     74 ms / 37 ms
+(64, 96, 128)          1.08 M  8.2        22 / 28 / 55 ms (busier: 73 ms)
+paper (64, 128, 256)   22.2 M  425        (a GPU config)
+=====================  ======  =========  =====================================  ===================
+
+(FLOPs count matrix products and convolutions, 2 per multiply-add, K/V precomputed; with the shared
+prefix the default runs 2.9 MFLOP per (candidate, variant) and step, plus 41 MFLOP of conditioning per
+call; B = 8 scenes take ~44 ms per scene (a batch does not amortise: the cost is linear in B).)  Threads: on
+this machine a second OpenMP/OpenBLAS thread made these small operators slower (up to 100x with other
+jobs running), so the fused path runs on one thread whatever ``threads`` says; ``threads`` applies to
+the torch and onnx backends.
 """
 
 from __future__ import annotations
 
 import io
+import json
 import threading
 import warnings
 from contextlib import contextmanager
 from typing import Optional, Sequence, Union
 
+import numba
 import numpy as np
 import torch
 from torch import nn
@@ -134,8 +161,9 @@ class GuidedSampler:
     ``mode``: ``per_axis`` (eq. (2), 6 variants) or ``joint`` (3 variants); a joint-trained checkpoint
     only supports ``joint``.  ``style_weight``: w (scalar or one per axis, default 5), normalised
     over the active axes when ``normalize_weights``; ``scene_weight``: w_s (default 1).
-    ``threads``: intra-op threads of the backend.  ``backend``: ``onnx`` (onnxruntime, default) or
-    ``torch`` (eager); ``device`` applies to the torch backend only.
+    ``threads``: intra-op threads of the torch / onnx backends (the fused one is single-threaded).
+    ``backend``: ``fused`` (numba, default), ``torch`` (eager) or ``onnx`` (onnxruntime); ``device``
+    applies to the torch backend only.
     """
 
     def __init__(self, checkpoint: Union[str, "object", SoGuDiffCheckpoint], num_samples: int = 5,
@@ -333,270 +361,264 @@ class FusedUNet:
         return out
 
 
-def _njit(fn):
-    import numba
-
-    return numba.njit(cache=True, fastmath=True, nogil=True)(fn)
+_njit = numba.njit(cache=True, fastmath=True, nogil=True)
 
 
-def _build_kernels():
-    """Compile (or load from numba's cache) the fused kernels; returns the sampling entry point."""
 
-    @_njit
-    def weight(flat, table, i):
-        off, r, c = table[i, 0], table[i, 1], table[i, 2]
-        return flat[off:off + r * c].reshape((r, c))
+@_njit
+def _k_weight(flat, table, i):
+    off, r, c = table[i, 0], table[i, 1], table[i, 2]
+    return flat[off:off + r * c].reshape((r, c))
 
-    @_njit
-    def fast_exp(a):
-        """In-place float32 exp of a 1-D array (Cody-Waite range reduction + degree-7 Taylor polynomial,
-        relative error < 2e-7); vectorises, unlike the scalar libm call."""
-        n = a.shape[0]
-        ki = np.empty(n, dtype=np.int32)
-        for i in range(n):
-            x = min(max(a[i], np.float32(-87.0)), np.float32(88.0))
-            zero = a[i] < np.float32(-87.0)
-            k = np.floor(x * np.float32(1.4426950408889634) + np.float32(0.5))
-            r = x - k * np.float32(0.693145751953125) - k * np.float32(1.428606765330187e-06)
-            p = np.float32(1.0 / 5040.0)
-            p = p * r + np.float32(1.0 / 720.0)
-            p = p * r + np.float32(1.0 / 120.0)
-            p = p * r + np.float32(1.0 / 24.0)
-            p = p * r + np.float32(1.0 / 6.0)
-            p = p * r + np.float32(0.5)
-            p = p * r + np.float32(1.0)
-            p = p * r + np.float32(1.0)
-            a[i] = np.float32(0.0) if zero else p
-            ki[i] = (np.int32(k) + np.int32(127)) << 23
-        scale = ki.view(np.float32)
-        for i in range(n):
-            a[i] *= scale[i]
+@_njit
+def _k_fast_exp(a):
+    """In-place float32 exp of a 1-D array (Cody-Waite range reduction + degree-7 Taylor polynomial,
+    relative error < 2e-7); vectorises, unlike the scalar libm call."""
+    n = a.shape[0]
+    ki = np.empty(n, dtype=np.int32)
+    for i in range(n):
+        x = min(max(a[i], np.float32(-87.0)), np.float32(88.0))
+        zero = a[i] < np.float32(-87.0)
+        k = np.floor(x * np.float32(1.4426950408889634) + np.float32(0.5))
+        r = x - k * np.float32(0.693145751953125) - k * np.float32(1.428606765330187e-06)
+        p = np.float32(1.0 / 5040.0)
+        p = p * r + np.float32(1.0 / 720.0)
+        p = p * r + np.float32(1.0 / 120.0)
+        p = p * r + np.float32(1.0 / 24.0)
+        p = p * r + np.float32(1.0 / 6.0)
+        p = p * r + np.float32(0.5)
+        p = p * r + np.float32(1.0)
+        p = p * r + np.float32(1.0)
+        a[i] = np.float32(0.0) if zero else p
+        ki[i] = (np.int32(k) + np.int32(127)) << 23
+    scale = ki.view(np.float32)
+    for i in range(n):
+        a[i] *= scale[i]
 
-    @_njit
-    def silu_(a):
-        """In-place SiLU y / (1 + exp(-y)) of a 1-D array."""
-        e = -a
-        fast_exp(e)
-        for i in range(a.shape[0]):
-            a[i] = a[i] / (np.float32(1.0) + e[i])
+@_njit
+def _k_silu_(a):
+    """In-place SiLU y / (1 + exp(-y)) of a 1-D array."""
+    e = -a
+    _k_fast_exp(e)
+    for i in range(a.shape[0]):
+        a[i] = a[i] / (np.float32(1.0) + e[i])
 
-    @_njit
-    def norm_act(x, g, b, scale, shift, act, eps):
-        """LayerNorm over channels of ``x [M, L, C]`` (+ affine g/b) (+ FiLM scale/shift) (+ SiLU)."""
-        m_, l_, c_ = x.shape
-        rows = m_ * l_
-        x2 = x.reshape((rows, c_))
-        out = np.empty((rows, c_), dtype=np.float32)
-        inv_c = np.float32(1.0 / c_)
-        affine, film = g.size > 0, scale.size > 0
-        for r in range(rows):
-            row = x2[r]
-            mean = np.float32(0.0)
+@_njit
+def _k_norm_act(x, g, b, scale, shift, act, eps):
+    """LayerNorm over channels of ``x [M, L, C]`` (+ affine g/b) (+ FiLM scale/shift) (+ SiLU)."""
+    m_, l_, c_ = x.shape
+    rows = m_ * l_
+    x2 = x.reshape((rows, c_))
+    out = np.empty((rows, c_), dtype=np.float32)
+    inv_c = np.float32(1.0 / c_)
+    affine, film = g.size > 0, scale.size > 0
+    for r in range(rows):
+        row = x2[r]
+        mean = np.float32(0.0)
+        for c in range(c_):
+            mean += row[c]
+        mean *= inv_c
+        var = np.float32(0.0)
+        for c in range(c_):
+            d = row[c] - mean
+            var += d * d
+        inv = np.float32(1.0) / np.sqrt(var * inv_c + np.float32(eps))
+        o = out[r]
+        for c in range(c_):
+            o[c] = (row[c] - mean) * inv
+        if affine:
             for c in range(c_):
-                mean += row[c]
-            mean *= inv_c
-            var = np.float32(0.0)
+                o[c] = o[c] * g[0, c] + b[0, c]
+        if film:
             for c in range(c_):
-                d = row[c] - mean
-                var += d * d
-            inv = np.float32(1.0) / np.sqrt(var * inv_c + np.float32(eps))
-            o = out[r]
-            for c in range(c_):
-                o[c] = (row[c] - mean) * inv
-            if affine:
-                for c in range(c_):
-                    o[c] = o[c] * g[0, c] + b[0, c]
-            if film:
-                for c in range(c_):
-                    o[c] = o[c] * scale[c] + shift[c]
-        if act:
-            silu_(out.reshape(rows * c_))
-        return out.reshape((m_, l_, c_))
+                o[c] = o[c] * scale[c] + shift[c]
+    if act:
+        _k_silu_(out.reshape(rows * c_))
+    return out.reshape((m_, l_, c_))
 
-    @_njit
-    def conv(x, w, b, k, stride):
-        """Zero-padded 1-D convolution over time of ``x [M, L, C]``; ``w [C, k*Co]`` holds the taps side by
-        side.  Stride 1: one matrix product for all taps, then a shifted sum; stride 2: im2col."""
-        m_, l_, c_ = x.shape
-        pad = k // 2
-        co = w.shape[1] // k
-        x2 = x.reshape((m_ * l_, c_))
-        if stride == 1:
-            y = np.dot(x2, w)
-            out = np.empty((m_ * l_, co), dtype=np.float32)
-            for m in range(m_):
-                base = m * l_
-                for t in range(l_):
-                    o = out[base + t]
-                    for c in range(co):
-                        o[c] = b[0, c]
-                    for j in range(k):
-                        s = t + j - pad
-                        if s >= 0 and s < l_:
-                            yr = y[base + s]
-                            off = j * co
-                            for c in range(co):
-                                o[c] += yr[off + c]
-            return out.reshape((m_, l_, co))
-        lo = (l_ + 2 * pad - k) // stride + 1
-        u = np.zeros((m_ * lo, k * c_), dtype=np.float32)
+@_njit
+def _k_conv(x, w, b, k, stride):
+    """Zero-padded 1-D convolution over time of ``x [M, L, C]``; ``w [C, k*Co]`` holds the taps side by
+    side.  Stride 1: one matrix product for all taps, then a shifted sum; stride 2: im2col."""
+    m_, l_, c_ = x.shape
+    pad = k // 2
+    co = w.shape[1] // k
+    x2 = x.reshape((m_ * l_, c_))
+    if stride == 1:
+        y = np.dot(x2, w)
+        out = np.empty((m_ * l_, co), dtype=np.float32)
         for m in range(m_):
-            for o in range(lo):
-                ur = u[m * lo + o]
-                for j in range(k):
-                    s = o * stride + j - pad
-                    if s >= 0 and s < l_:
-                        xr = x2[m * l_ + s]
-                        for c in range(c_):
-                            ur[j * c_ + c] = xr[c]
-        wt = np.empty((k * c_, co), dtype=np.float32)  # taps stacked vertically for im2col
-        for j in range(k):
-            for c in range(c_):
-                for q in range(co):
-                    wt[j * c_ + c, q] = w[c, j * co + q]
-        out = np.dot(u, wt)
-        for r in range(out.shape[0]):
-            for c in range(co):
-                out[r, c] += b[0, c]
-        return out.reshape((m_, lo, co))
-
-    @_njit
-    def expand(h, s_, v_, n_):
-        """``[S*N, L, C]`` -> ``[S*V*N, L, C]`` ordered (scene, variant, candidate)."""
-        out = np.empty((s_ * v_ * n_, h.shape[1], h.shape[2]), dtype=np.float32)
-        for s in range(s_):
-            for v in range(v_):
-                for n in range(n_):
-                    out[(s * v_ + v) * n_ + n] = h[s * n_ + n]
-        return out
-
-    @_njit
-    def attention(h, g, b, wq, wo, bo, heads, keys, values, bias, group):
-        """``h + Out(softmax(Q K + bias) V)`` with ``Q = LN(h) Wq``; ``group`` rows share a token set."""
-        m_, l_, c_ = h.shape
-        q = np.dot(norm_act(h, g, b, np.empty(0, np.float32), np.empty(0, np.float32), False, 1e-5)
-                   .reshape((m_ * l_, c_)), wq)
-        sets = m_ // group
-        q3 = q.reshape((sets, group * l_, c_))
-        dh = c_ // heads
-        o = np.empty((sets, group * l_, c_), dtype=np.float32)
-        n_tok = bias.shape[1]
-        for r in range(sets):
-            for hd in range(heads):
-                if heads == 1:
-                    qh = q3[r]
-                else:
-                    qh = np.ascontiguousarray(q3[r, :, hd * dh:(hd + 1) * dh])
-                sc = np.dot(qh, keys[r, hd])
-                for i in range(sc.shape[0]):
-                    mx = np.float32(-np.inf)
-                    for j in range(n_tok):
-                        sc[i, j] += bias[r, j]
-                        mx = max(mx, sc[i, j])
-                    for j in range(n_tok):
-                        sc[i, j] -= mx
-                fast_exp(sc.reshape(sc.size))
-                for i in range(sc.shape[0]):
-                    tot = np.float32(0.0)
-                    for j in range(n_tok):
-                        tot += sc[i, j]
-                    inv = np.float32(1.0) / tot
-                    for j in range(n_tok):
-                        sc[i, j] *= inv
-                oh = np.dot(sc, values[r, hd])
-                if heads == 1:
-                    o[r] = oh
-                else:
-                    o[r, :, hd * dh:(hd + 1) * dh] = oh
-        out = np.dot(o.reshape((m_ * l_, c_)), wo).reshape((m_, l_, c_))
-        for m in range(m_):
+            base = m * l_
             for t in range(l_):
-                for c in range(c_):
-                    out[m, t, c] += bo[0, c] + h[m, t, c]
-        return out
+                o = out[base + t]
+                for c in range(co):
+                    o[c] = b[0, c]
+                for j in range(k):
+                    s = t + j - pad
+                    if s >= 0 and s < l_:
+                        yr = y[base + s]
+                        off = j * co
+                        for c in range(co):
+                            o[c] += yr[off + c]
+        return out.reshape((m_, l_, co))
+    lo = (l_ + 2 * pad - k) // stride + 1
+    u = np.zeros((m_ * lo, k * c_), dtype=np.float32)
+    for m in range(m_):
+        for o in range(lo):
+            ur = u[m * lo + o]
+            for j in range(k):
+                s = o * stride + j - pad
+                if s >= 0 and s < l_:
+                    xr = x2[m * l_ + s]
+                    for c in range(c_):
+                        ur[j * c_ + c] = xr[c]
+    wt = np.empty((k * c_, co), dtype=np.float32)  # taps stacked vertically for im2col
+    for j in range(k):
+        for c in range(c_):
+            for q in range(co):
+                wt[j * c_ + c, q] = w[c, j * co + q]
+    out = np.dot(u, wt)
+    for r in range(out.shape[0]):
+        for c in range(co):
+            out[r, c] += b[0, c]
+    return out.reshape((m_, lo, co))
 
-    @_njit
-    def sample(x0, flat, table, plan, io, first_attention, film, time_terms, c_x, c_eps, kflat, kvtab, bias, coef,
-               s_, v_, n_):
-        """All DDIM steps: ``x0 [S*N, L, c_io]`` (patched, channels-last) -> final sample, same layout."""
-        empty = np.empty(0, np.float32)
-        x = x0.copy()
-        n_tok = bias.shape[1]
-        sets = s_ * v_
-        for step in range(c_x.shape[0]):
-            h = conv(x, weight(flat, table, io[0]), weight(flat, table, io[1]), io[6], 1)
-            skips = [h]
-            skips.pop()
-            attn_i = 0
-            for p in range(plan.shape[0]):
-                if p == first_attention and v_ > 1:
-                    h = expand(h, s_, v_, n_)
-                    for i in range(len(skips)):
-                        skips[i] = expand(skips[i], s_, v_, n_)
-                op = plan[p, 0]
-                if op == 0:
-                    skips.append(h)
-                elif op == 1:
-                    k = plan[p, 15]
-                    a = norm_act(h, weight(flat, table, plan[p, 1]), weight(flat, table, plan[p, 2]), empty, empty,
-                                 True, 1e-5)
-                    a = conv(a, weight(flat, table, plan[p, 3]), weight(flat, table, plan[p, 4]), k, 1)
-                    tt = time_terms[step, plan[p, 13]]
-                    co = a.shape[2]
-                    if film:
-                        a = norm_act(a, empty.reshape((0, 0)), empty.reshape((0, 0)), tt[0, :co], tt[1, :co], True,
-                                     1e-5)
-                    else:
-                        for m in range(a.shape[0]):
-                            for t in range(a.shape[1]):
-                                for c in range(co):
-                                    a[m, t, c] += tt[0, c]
-                        a = norm_act(a, weight(flat, table, plan[p, 5]), weight(flat, table, plan[p, 6]), empty,
-                                     empty, True, 1e-5)
-                    a = conv(a, weight(flat, table, plan[p, 7]), weight(flat, table, plan[p, 8]), k, 1)
-                    if plan[p, 9] >= 0:
-                        a += conv(h, weight(flat, table, plan[p, 9]), weight(flat, table, plan[p, 10]), 1, 1)
-                    else:
-                        a += h
-                    if plan[p, 14] == 1:
-                        a += skips.pop()
-                    h = a
-                elif op == 2:
-                    rk = kvtab[attn_i]
-                    c = h.shape[2]
-                    heads = plan[p, 6]
-                    dh = c // heads
-                    keys = kflat[rk[0]:rk[0] + sets * c * n_tok].reshape((sets, heads, dh, n_tok))
-                    values = kflat[rk[1]:rk[1] + sets * c * n_tok].reshape((sets, heads, n_tok, dh))
-                    h = attention(h, weight(flat, table, plan[p, 1]), weight(flat, table, plan[p, 2]),
-                                  weight(flat, table, plan[p, 3]), weight(flat, table, plan[p, 4]),
-                                  weight(flat, table, plan[p, 5]), heads, keys, values, bias, h.shape[0] // sets)
-                    attn_i += 1
-                elif op == 3:
-                    h = conv(h, weight(flat, table, plan[p, 1]), weight(flat, table, plan[p, 2]), 3, 2)
-                elif op == 4:
-                    up = np.empty((h.shape[0], 2 * h.shape[1], h.shape[2]), dtype=np.float32)
-                    for m in range(h.shape[0]):
-                        for t in range(h.shape[1]):
-                            up[m, 2 * t] = h[m, t]
-                            up[m, 2 * t + 1] = h[m, t]
-                    h = up
-                    if plan[p, 1] >= 0:
-                        h = conv(h, weight(flat, table, plan[p, 1]), weight(flat, table, plan[p, 2]), 3, 1)
-            a = norm_act(h, weight(flat, table, io[2]), weight(flat, table, io[3]), empty, empty, True, 1e-5)
-            e = conv(a, weight(flat, table, io[4]), weight(flat, table, io[5]), io[6], 1)
-            for s in range(s_):
-                for n in range(n_):
-                    row = s * n_ + n
-                    for t in range(x.shape[1]):
-                        for c in range(x.shape[2]):
-                            acc = 0.0
-                            for v in range(v_):
-                                acc += coef[s, v] * e[(s * v_ + v) * n_ + n, t, c]
-                            x[row, t, c] = c_x[step] * x[row, t, c] + c_eps[step] * acc
-        return x
+@_njit
+def _k_expand(h, s_, v_, n_):
+    """``[S*N, L, C]`` -> ``[S*V*N, L, C]`` ordered (scene, variant, candidate)."""
+    out = np.empty((s_ * v_ * n_, h.shape[1], h.shape[2]), dtype=np.float32)
+    for s in range(s_):
+        for v in range(v_):
+            for n in range(n_):
+                out[(s * v_ + v) * n_ + n] = h[s * n_ + n]
+    return out
 
-    return sample
+@_njit
+def _k_attention(h, g, b, wq, wo, bo, heads, keys, values, bias, group):
+    """``h + Out(softmax(Q K + bias) V)`` with ``Q = LN(h) Wq``; ``group`` rows share a token set."""
+    m_, l_, c_ = h.shape
+    q = np.dot(_k_norm_act(h, g, b, np.empty(0, np.float32), np.empty(0, np.float32), False, 1e-5)
+               .reshape((m_ * l_, c_)), wq)
+    sets = m_ // group
+    q3 = q.reshape((sets, group * l_, c_))
+    dh = c_ // heads
+    o = np.empty((sets, group * l_, c_), dtype=np.float32)
+    n_tok = bias.shape[1]
+    for r in range(sets):
+        for hd in range(heads):
+            if heads == 1:
+                qh = q3[r]
+            else:
+                qh = np.ascontiguousarray(q3[r, :, hd * dh:(hd + 1) * dh])
+            sc = np.dot(qh, keys[r, hd])
+            for i in range(sc.shape[0]):
+                mx = np.float32(-np.inf)
+                for j in range(n_tok):
+                    sc[i, j] += bias[r, j]
+                    mx = max(mx, sc[i, j])
+                for j in range(n_tok):
+                    sc[i, j] -= mx
+            _k_fast_exp(sc.reshape(sc.size))
+            for i in range(sc.shape[0]):
+                tot = np.float32(0.0)
+                for j in range(n_tok):
+                    tot += sc[i, j]
+                inv = np.float32(1.0) / tot
+                for j in range(n_tok):
+                    sc[i, j] *= inv
+            oh = np.dot(sc, values[r, hd])
+            if heads == 1:
+                o[r] = oh
+            else:
+                o[r, :, hd * dh:(hd + 1) * dh] = oh
+    out = np.dot(o.reshape((m_ * l_, c_)), wo).reshape((m_, l_, c_))
+    for m in range(m_):
+        for t in range(l_):
+            for c in range(c_):
+                out[m, t, c] += bo[0, c] + h[m, t, c]
+    return out
+
+@_njit
+def _k_sample(x0, flat, table, plan, io, first_attention, film, time_terms, c_x, c_eps, kflat, kvtab, bias, coef,
+           s_, v_, n_):
+    """All DDIM steps: ``x0 [S*N, L, c_io]`` (patched, channels-last) -> final sample, same layout."""
+    empty = np.empty(0, np.float32)
+    x = x0.copy()
+    n_tok = bias.shape[1]
+    sets = s_ * v_
+    for step in range(c_x.shape[0]):
+        h = _k_conv(x, _k_weight(flat, table, io[0]), _k_weight(flat, table, io[1]), io[6], 1)
+        skips = [h]
+        skips.pop()
+        attn_i = 0
+        for p in range(plan.shape[0]):
+            if p == first_attention and v_ > 1:
+                h = _k_expand(h, s_, v_, n_)
+                for i in range(len(skips)):
+                    skips[i] = _k_expand(skips[i], s_, v_, n_)
+            op = plan[p, 0]
+            if op == 0:
+                skips.append(h)
+            elif op == 1:
+                k = plan[p, 15]
+                a = _k_norm_act(h, _k_weight(flat, table, plan[p, 1]), _k_weight(flat, table, plan[p, 2]), empty, empty,
+                             True, 1e-5)
+                a = _k_conv(a, _k_weight(flat, table, plan[p, 3]), _k_weight(flat, table, plan[p, 4]), k, 1)
+                tt = time_terms[step, plan[p, 13]]
+                co = a.shape[2]
+                if film:
+                    a = _k_norm_act(a, empty.reshape((0, 0)), empty.reshape((0, 0)), tt[0, :co], tt[1, :co], True,
+                                 1e-5)
+                else:
+                    for m in range(a.shape[0]):
+                        for t in range(a.shape[1]):
+                            for c in range(co):
+                                a[m, t, c] += tt[0, c]
+                    a = _k_norm_act(a, _k_weight(flat, table, plan[p, 5]), _k_weight(flat, table, plan[p, 6]), empty,
+                                 empty, True, 1e-5)
+                a = _k_conv(a, _k_weight(flat, table, plan[p, 7]), _k_weight(flat, table, plan[p, 8]), k, 1)
+                if plan[p, 9] >= 0:
+                    a += _k_conv(h, _k_weight(flat, table, plan[p, 9]), _k_weight(flat, table, plan[p, 10]), 1, 1)
+                else:
+                    a += h
+                if plan[p, 14] == 1:
+                    a += skips.pop()
+                h = a
+            elif op == 2:
+                rk = kvtab[attn_i]
+                c = h.shape[2]
+                heads = plan[p, 6]
+                dh = c // heads
+                keys = kflat[rk[0]:rk[0] + sets * c * n_tok].reshape((sets, heads, dh, n_tok))
+                values = kflat[rk[1]:rk[1] + sets * c * n_tok].reshape((sets, heads, n_tok, dh))
+                h = _k_attention(h, _k_weight(flat, table, plan[p, 1]), _k_weight(flat, table, plan[p, 2]),
+                              _k_weight(flat, table, plan[p, 3]), _k_weight(flat, table, plan[p, 4]),
+                              _k_weight(flat, table, plan[p, 5]), heads, keys, values, bias, h.shape[0] // sets)
+                attn_i += 1
+            elif op == 3:
+                h = _k_conv(h, _k_weight(flat, table, plan[p, 1]), _k_weight(flat, table, plan[p, 2]), 3, 2)
+            elif op == 4:
+                up = np.empty((h.shape[0], 2 * h.shape[1], h.shape[2]), dtype=np.float32)
+                for m in range(h.shape[0]):
+                    for t in range(h.shape[1]):
+                        up[m, 2 * t] = h[m, t]
+                        up[m, 2 * t + 1] = h[m, t]
+                h = up
+                if plan[p, 1] >= 0:
+                    h = _k_conv(h, _k_weight(flat, table, plan[p, 1]), _k_weight(flat, table, plan[p, 2]), 3, 1)
+        a = _k_norm_act(h, _k_weight(flat, table, io[2]), _k_weight(flat, table, io[3]), empty, empty, True, 1e-5)
+        e = _k_conv(a, _k_weight(flat, table, io[4]), _k_weight(flat, table, io[5]), io[6], 1)
+        for s in range(s_):
+            for n in range(n_):
+                row = s * n_ + n
+                for t in range(x.shape[1]):
+                    for c in range(x.shape[2]):
+                        acc = 0.0
+                        for v in range(v_):
+                            acc += coef[s, v] * e[(s * v_ + v) * n_ + n, t, c]
+                        x[row, t, c] = c_x[step] * x[row, t, c] + c_eps[step] * acc
+    return x
+
 
 
 _KERNELS: dict = {}
@@ -641,10 +663,8 @@ def blas_threads(n: int):
 
 
 def fused_kernels():
-    """The compiled sampling kernel (built once per process; numba caches the machine code on disk)."""
-    if "sample" not in _KERNELS:
-        _KERNELS["sample"] = _build_kernels()
-    return _KERNELS["sample"]
+    """The sampling kernel (numba compiles it on first use and caches the machine code on disk)."""
+    return _k_sample
 
 
 class _FusedRunner:
@@ -656,7 +676,9 @@ class _FusedRunner:
 
     def __call__(self, feeds: dict) -> np.ndarray:
         g, p = self.graph, self.packed
-        with torch_threads(self.threads), torch.inference_mode():
+        # one thread: at these sizes a second OpenMP thread only adds synchronisation, and on a busy
+        # 2-core machine it made the encoder ~100x slower (spin-waiting on a descheduled thread)
+        with torch_threads(1), torch.inference_mode():
             t = {k: torch.from_numpy(feeds[k]) for k in _INPUTS}
             cond = {k: t[k] for k in _INPUTS[:6]}
             kv, bias = g.model.context_cache(cond, t["style"][g.index], g.scene_keep, g.style_keep, g.index)
@@ -687,3 +709,130 @@ class _TorchRunner:
         with torch_threads(self.threads), torch.inference_mode():
             args = [torch.from_numpy(feeds[k]).to(self.device) for k in _INPUTS]
             return self.graph(*args).cpu().numpy()
+
+
+# ----------------------------------------------------------------------------------------------
+# Benchmark: python -m planners.sogudiff.runtime [--config default] [--backend fused] ...
+# ----------------------------------------------------------------------------------------------
+def count_flops(model: SoGuDiffModel, num_samples: int = 5, variants: int = 6, batch: int = 1) -> dict:
+    """FLOPs (2 per multiply-add, matrix products and convolutions only) of one sample-forward of the
+    U-Net (K/V precomputed), of one batched denoising step as the sampler runs it (prefix shared over the
+    variants), and of the conditioning (token encoder + K/V) per call."""
+    from torch.utils.flop_counter import FlopCounterMode
+
+    from planners.sogudiff.guidance import VARIANTS
+
+    var = VARIANTS["per_axis"][-variants:]
+    bv = batch * len(var)
+    cond = {"start": torch.zeros(batch, 2), "goal": torch.ones(batch, 2), "obstacles": torch.zeros(batch, 10, 4),
+            "obstacle_mask": torch.ones(batch, 10, dtype=torch.bool), "map": torch.zeros(batch, 50, 50),
+            "has_map": torch.ones(batch, dtype=torch.bool)}
+    scene_keep = torch.tensor([v.scene for v in var] * batch)
+    style_keep = torch.tensor([v.style for v in var] * batch)
+    index = torch.arange(batch).repeat_interleave(len(var))
+    with torch.no_grad():
+        with FlopCounterMode(display=False) as fc:
+            kv, bias = model.context_cache(cond, torch.zeros(bv, 4), scene_keep, style_keep, index)
+        ctx = fc.get_total_flops()
+        tt = model.unet.time_cache(torch.tensor([50]))
+        with FlopCounterMode(display=False) as fc:
+            model.unet(torch.zeros(batch * num_samples, 2, model.cfg.horizon), tt, kv, bias, variants=len(var),
+                       group=num_samples)
+        step = fc.get_total_flops()
+        kv1 = [(k[:1], v[:1]) for k, v in kv]
+        with FlopCounterMode(display=False) as fc:
+            model.unet(torch.zeros(1, 2, model.cfg.horizon), tt, kv1, bias[:1])
+        single = fc.get_total_flops()
+    return {"per_sample_forward": single, "per_step": step, "conditioning": ctx,
+            "per_step_per_sample_forward": step / (batch * num_samples * len(var))}
+
+
+def benchmark(sampler: GuidedSampler, batch: int = 1, calls: int = 30, style=(0.5, 0.0, 0.0, 0.0), seed: int = 0,
+              warmup: int = 3) -> dict:
+    """Latency of ``sampler.sample`` on a fixed scene (1-3 pedestrians, a map): wall-clock median,
+    10th/90th percentiles and process CPU time, in milliseconds, over ``calls`` calls after ``warmup``."""
+    import time
+
+    rng = np.random.default_rng(seed)
+    mask = np.zeros((batch, 10), bool)
+    mask[:, :3] = True
+    cond = {"start": np.tile([0.6, 0.0], (batch, 1)), "goal": rng.uniform(2, 6, (batch, 2)),
+            "obstacles": np.where(mask[..., None], rng.normal(0, 2, (batch, 10, 4)), 0.0), "obstacle_mask": mask,
+            "map": (rng.random((batch, 50, 50)) > 0.9).astype(np.uint8), "has_map": np.ones(batch, bool)}
+    styles = np.tile(np.asarray(style, float), (batch, 1))
+    t0 = time.perf_counter()
+    sampler.sample(cond, styles, seed=seed)
+    first = time.perf_counter() - t0
+    for i in range(warmup - 1):
+        sampler.sample(cond, styles, seed=seed + i)
+    wall, cpu = [], []
+    for i in range(calls):
+        t, c = time.perf_counter(), time.process_time()
+        sampler.sample(cond, styles, seed=seed + i)
+        wall.append(time.perf_counter() - t)
+        cpu.append(time.process_time() - c)
+    wall, cpu = np.array(wall) * 1e3, np.array(cpu) * 1e3
+    return {"first_call_s": first, "median_ms": float(np.median(wall)), "p10_ms": float(np.percentile(wall, 10)),
+            "p90_ms": float(np.percentile(wall, 90)), "cpu_median_ms": float(np.median(cpu)), "calls": calls}
+
+
+def _main(argv=None):
+    import argparse
+    import os
+    from pathlib import Path
+
+    import yaml
+
+    from planners.sogudiff.dataset import NormStats
+    from planners.sogudiff.diffusion import alphas_cumprod
+    from planners.sogudiff.model import ModelConfig, count_parameters
+
+    ap = argparse.ArgumentParser(description="Latency of one guided sample (N candidates, DDIM, per-axis CFG)")
+    ap.add_argument("--checkpoint", default=None, help="a checkpoint (default: random weights of --config)")
+    ap.add_argument("--config", default="default", help="conf/sogudiff_model/<name>.yaml")
+    ap.add_argument("--channels", action="append", default=None,
+                    help="override the U-Net widths, e.g. 32,48,64 (repeat for a trade-off table)")
+    ap.add_argument("--backend", default="fused", choices=BACKENDS)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--steps", type=int, nargs="+", default=[5, 10, 20])
+    ap.add_argument("--batch", type=int, default=1)
+    ap.add_argument("--num-samples", type=int, default=5)
+    ap.add_argument("--calls", type=int, default=30)
+    args = ap.parse_args(argv)
+    conf_dir = Path(__file__).resolve().parents[2] / "conf" / "sogudiff_model"
+    rows = []
+    widths = args.channels or [None]
+    for width in widths:
+        if args.checkpoint:
+            ck = load_checkpoint(args.checkpoint)
+        else:
+            d = yaml.safe_load((conf_dir / f"{args.config}.yaml").read_text())
+            if width:
+                d["channels"] = [int(c) for c in width.split(",")]
+            torch.manual_seed(0)
+            cfg = ModelConfig.from_dict(d)
+            ck = SoGuDiffCheckpoint(model=SoGuDiffModel(cfg).eval(), config=cfg, norm_stats=NormStats.identity(),
+                                    cfg_mode="union", alphas_cumprod=alphas_cumprod())
+        fl = count_flops(ck.model, args.num_samples, variants=5, batch=args.batch)
+        for steps in args.steps:
+            sampler = GuidedSampler(ck, num_samples=args.num_samples, ddim_steps=steps, threads=args.threads,
+                                    backend=args.backend)
+            r = benchmark(sampler, batch=args.batch, calls=args.calls)
+            rows.append({"channels": list(ck.config.channels), "params_M": count_parameters(ck.model) / 1e6,
+                         "MFLOP_sample_fwd": fl["per_sample_forward"] / 1e6,
+                         "MFLOP_step_eff": fl["per_step"] / 1e6, "MFLOP_cond": fl["conditioning"] / 1e6,
+                         "steps": steps, **r})
+            print(json.dumps(rows[-1]), flush=True)
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    print(f"\nbackend={args.backend} threads={args.threads} B={args.batch} N={args.num_samples} "
+          f"(load average {load:.2f} on {os.cpu_count()} CPUs)")
+    print("| U-Net widths | params | MFLOP/sample-fwd | DDIM steps | median ms | p10 | p90 | CPU ms |")
+    print("|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        print(f"| {tuple(r['channels'])} | {r['params_M']:.2f} M | {r['MFLOP_sample_fwd']:.2f} | {r['steps']} | "
+              f"{r['median_ms']:.1f} | {r['p10_ms']:.1f} | {r['p90_ms']:.1f} | {r['cpu_median_ms']:.1f} |")
+    return rows
+
+
+if __name__ == "__main__":
+    _main()

@@ -274,7 +274,7 @@ class Trainer:
         self.scheduler.step()
         self.ema.update(self.model, self.step)
         self.step += 1
-        return float(loss), float(grad_norm)
+        return float(loss.detach()), float(grad_norm)
 
     def run(self) -> dict:
         cfg = self.cfg
