@@ -23,12 +23,22 @@ def _signature(scene: Scene) -> bytes:
 # registry / API
 # --------------------------------------------------------------------------------------
 def test_list_and_sizes():
-    assert list_suites() == ["circle_crossing", "geometric", "geometric_100", "random_crowd", "training"]
+    assert list_suites() == ["circle_crossing", "geometric", "geometric_100", "geometric_fig4", "random_crowd",
+                             "training"]
     assert suite_size("random_crowd") == 500
+    assert suite_size("geometric_fig4") == 4
     assert suite_size("geometric") == 500
     assert suite_size("geometric_100") == 100
     assert suite_size("circle_crossing") == 500
     assert suite_size("training") is None
+
+
+def test_figure_scenes_are_the_named_geometric_scenes():
+    from envs.scenarios import FIGURE_SCENES
+    for i, source in enumerate(FIGURE_SCENES):
+        fig, geo = get_scene("geometric_fig4", i), get_scene("geometric", source)
+        assert fig.meta["geometric_index"] == source and fig.index == i
+        assert np.array_equal(fig.ped_positions, geo.ped_positions) and fig.category == geo.category
 
 
 def test_unknown_suite_lists_known():
