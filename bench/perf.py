@@ -1,6 +1,7 @@
 """Speed benchmarks, printed as tables of medians (never asserted in unit tests).
 
     python -m bench.perf env          # ORCA step, env step, env steps/s, evaluator overhead
+    python -m bench.perf sogudiff     # one SoGuDiff planning step, per stage; act_batch vs act
     python -m bench.perf all
 
 Each figure is a median over repeats; ratios compare against a baseline measured
@@ -107,7 +108,60 @@ def bench_env(num_scenes: int = 50, repeats: int = 2000) -> None:
                 [[b, f1, f"{f1 / b:.3f}", f32, f"{f32 / b:.3f}", "<= 1.10"]])
 
 
-SECTIONS = {"env": bench_env}
+def bench_sogudiff(num_scenes: int = 8, steps: int = 20) -> None:
+    """One SoGuDiff planning step (N=5, 20 DDIM steps, 6 variants, selection, projection), per stage."""
+    from bench.runner import scene_info
+    from envs.scenarios import get_scene
+    from envs.simulator import CrowdSim, SimConfig
+    from planners.sogudiff.planner import SoGuDiffPlanner
+
+    planner = SoGuDiffPlanner()
+    cfg = SimConfig()
+    scenes = [get_scene("random_crowd", i) for i in range(num_scenes)]
+
+    def observations(k):
+        sims = [CrowdSim(sc, cfg) for sc in scenes[:k]]
+        return sims, [s.observation() for s in sims]
+
+    # single episode: act() per step
+    stages, totals = {"sample_ms": [], "select_ms": [], "project_ms": []}, []
+    for sc in scenes:
+        sim = CrowdSim(sc, cfg)
+        planner.reset(scene_info(sc, cfg, 0, sc.index))
+        for _ in range(steps):
+            if sim.done:
+                break
+            t0 = time.perf_counter()
+            v, w = planner.act(sim.observation())
+            totals.append(time.perf_counter() - t0)
+            info = planner.step_info()
+            for k in stages:
+                stages[k].append(info.get(k, float("nan")))
+            sim.step(v, w)
+    single = 1e3 * statistics.median(totals[5:])
+    rows = [["act (one episode)", single, 1e3 * float(np.quantile(totals[5:], 0.9))]]
+    rows += [[k.replace("_ms", ""), statistics.median(v[5:]), float(np.quantile(v[5:], 0.9))] for k, v in stages.items()]
+    # lockstep: act_batch over B episodes
+    for B in (8, 32):
+        batch_scenes = [get_scene("random_crowd", i) for i in range(B)]
+        sims = [CrowdSim(sc, cfg) for sc in batch_scenes]
+        planner.reset_batch([scene_info(sc, cfg, 0, i) for i, sc in enumerate(batch_scenes)])
+        per = []
+        for _ in range(5):
+            obs = [s.observation() for s in sims]
+            t0 = time.perf_counter()
+            acts = planner.act_batch(obs, list(range(B)))
+            per.append((time.perf_counter() - t0) / B)
+            for s, (v, w) in zip(sims, acts):
+                if not s.done:
+                    s.step(v, w)
+        rows.append([f"act_batch, per episode-step (B={B})", 1e3 * statistics.median(per),
+                     f"ratio to single {1e3 * statistics.median(per) / single:.2f}"])
+    print_table("SoGuDiff planning step (ms; N=5, 20 DDIM steps, per-axis CFG, selector, projection)",
+                ["stage", "median ms", "p90 ms / note"], rows)
+
+
+SECTIONS = {"env": bench_env, "sogudiff": bench_sogudiff}
 
 
 def main(argv=None) -> None:

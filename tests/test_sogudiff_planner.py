@@ -1,0 +1,59 @@
+"""The SoGuDiff planner end to end with the shipped checkpoint."""
+
+import math
+
+import numpy as np
+import pytest
+
+from bench.runner import run_episodes
+from envs.scenarios import get_scene
+from planners.sogudiff.planner import DEFAULT_CHECKPOINT, SoGuDiffPlanner
+
+pytestmark = pytest.mark.skipif(not DEFAULT_CHECKPOINT.exists(), reason="no shipped checkpoint")
+
+
+@pytest.fixture(scope="module")
+def planner():
+    return SoGuDiffPlanner(num_samples=3, ddim_steps=5)
+
+
+def test_drives_episodes_in_lockstep_within_limits(planner):
+    scenes = [get_scene("geometric_100", i) for i in (0, 40)]
+    results = list(run_episodes(planner, scenes, batch_size=2))
+    assert len(results) == 2
+    for log, metrics in results:
+        assert log.outcome.value != "error", log.error
+        assert log.num_steps > 0 and np.all(np.isfinite(log.applied_actions))
+        assert metrics["num_steps"] == log.num_steps
+        assert "sample_ms" in log.extras and "project_ms" in log.extras
+        assert log.clipped_steps <= log.num_steps // 4  # the planner respects the limits itself
+    assert planner.last_plan() is not None and planner.last_candidates().shape[1:] == (32, 2)
+
+
+def test_style_can_change_mid_episode_and_is_validated(planner):
+    planner.set_style({"pass": -1.0})
+    assert planner.style[1] == -1.0
+    with pytest.raises(ValueError, match="style.prox"):
+        planner.set_style({"prox": 2.0})
+    with pytest.raises(ValueError, match="guidance_mode"):
+        planner.configure(guidance_mode="both")
+    planner.set_style((0, 0, 0, 0))
+
+
+def test_model_fault_gives_controlled_stop(planner, monkeypatch):
+    from bench.runner import scene_info
+    from envs.simulator import CrowdSim, SimConfig
+
+    scene = get_scene("geometric_100", 50)
+    sim = CrowdSim(scene, SimConfig())
+    planner.reset(scene_info(scene, SimConfig(), 0, "fault"))
+    monkeypatch.setattr(planner.sampler, "sample", lambda *a, **k: np.full((1, 3, 32, 2), np.nan))
+    obs = sim.observation()
+    v, w = planner.act(obs)
+    assert v == pytest.approx(max(0.0, obs.robot[3] - 0.375)) and math.isfinite(w)
+    assert planner.step_info()["stopped"] == 1.0 and planner.step_info()["model_fault"] == 1.0
+
+
+def test_missing_checkpoint_is_a_clear_error(tmp_path):
+    with pytest.raises(FileNotFoundError, match="checkpoint not found"):
+        SoGuDiffPlanner(checkpoint=str(tmp_path / "none.pt"))
