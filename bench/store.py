@@ -10,7 +10,8 @@ Layout of a job directory::
 Rows are keyed by ``(suite, index, seed)``.  The Parquet file is rewritten
 atomically (temporary file + rename) after every flushed batch, so an
 interrupted job keeps every episode it finished; a rerun of the same job skips
-the stored keys and never duplicates a row.  A rerun with a different config
+the stored keys and never duplicates a row.  Episodes stored as errors (the
+planner raised) are run again by a rerun, and their row is replaced.  A rerun with a different config
 hash in the same directory is refused.
 """
 
@@ -59,6 +60,7 @@ class ResultStore:
             (self.dir / "config.yaml").write_text(config_yaml)
         self.path = self.dir / "episodes.parquet"
         self._rows: list[dict] = []
+        self._error_keys: set = set()
         if self.path.exists():
             try:
                 df = pd.read_parquet(self.path)
@@ -69,7 +71,12 @@ class ResultStore:
                 raise ValueError(f"the results file {self.path} is not an episodes table (missing columns "
                                  f"{missing})")
             self._rows = df.to_dict("records")
-        self._keys = {self.key(r) for r in self._rows}
+        self._keys = {self.key(r) for r in self._rows if not self._is_error(r)}
+        self._error_keys = {self.key(r) for r in self._rows if self._is_error(r)}
+
+    @staticmethod
+    def _is_error(row: dict) -> bool:
+        return str(row.get("outcome", "")) == "error"
 
     @staticmethod
     def key(row: dict) -> tuple:
@@ -86,7 +93,10 @@ class ResultStore:
             k = self.key(row)
             if k in self._keys:
                 continue
-            self._keys.add(k)
+            if k in self._error_keys:  # drop the earlier error row of this episode
+                self._rows = [r for r in self._rows if self.key(r) != k]
+                self._error_keys.discard(k)
+            (self._error_keys if self._is_error(row) else self._keys).add(k)
             self._rows.append(row)
 
     def flush(self) -> None:

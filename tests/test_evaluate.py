@@ -95,6 +95,11 @@ def test_planner_errors_are_rows_and_job_goes_on(tmp_path, capsys):
     assert by_index.loc[2, "outcome"] == "error" and "non-finite" in by_index.loc[2, "error_message"]
     assert by_index.loc[0, "outcome"] != "error"
     assert "2 errors" in capsys.readouterr().out
+    # a rerun retries the error episodes (e.g. after a fix) and replaces their rows
+    df = evaluate(job_cfg(target="tests.test_evaluate.FaultyPlanner", stop=4, bad_index=1, nan_index=2), tmp_path,
+                  planner=FaultyPlanner())
+    assert len(df) == 4 and (df["outcome"] != "error").all()
+    assert not df.duplicated(["suite", "index", "seed"]).any()
 
 
 @pytest.mark.parametrize("cfg,match", [

@@ -283,3 +283,13 @@ def test_total_cost_composition():
     expect = ev.terms["goal"] + 4.0 * social + 0.05 * ev.terms["smooth"]
     np.testing.assert_allclose(ev.total[ev.feasible], expect[ev.feasible])
     assert np.all(np.isinf(ev.total[~ev.feasible]))
+
+
+def test_geodesic_from_a_walled_in_source_does_not_raise():
+    """A source whose neighbour cells are all blocked: only its own circle is reachable (was a skfmm error)."""
+    from planners.sogudiff.cost import _fmm, cell_centres
+
+    X, Y = cell_centres(50, 0.2)
+    blocked = np.ones((50, 50), dtype=bool)
+    field = _fmm(blocked, X, Y, np.array([0.1, 0.1]), 0.2)
+    assert np.isfinite(field).sum() >= 1 and np.isinf(field).sum() > 2000

@@ -757,7 +757,13 @@ def _fmm(blocked: np.ndarray, X: np.ndarray, Y: np.ndarray, src: np.ndarray, res
     mask[phi < 0] = False
     if not np.any(phi < 0):  # src outside the grid: nothing to start from
         return np.full(blocked.shape, np.inf)
-    d = skfmm.distance(np.ma.MaskedArray(phi, mask), dx=res)
+    try:
+        d = skfmm.distance(np.ma.MaskedArray(phi, mask), dx=res)
+    except ValueError:  # no zero level set: every cell around the source circle is blocked (walled in)
+        out = np.full(blocked.shape, np.inf)
+        inside = phi < 0
+        out[inside] = np.hypot(X - src[0], Y - src[1])[inside]
+        return out
     out = np.ma.filled(d.astype(np.float64), np.inf) + r0
     out[np.ma.getmaskarray(d)] = np.inf
     return out
