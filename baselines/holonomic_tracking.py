@@ -33,6 +33,8 @@ those baselines: a subclass only says which world-frame velocity it wants
 
 from __future__ import annotations
 
+import abc
+
 import math
 from dataclasses import dataclass
 from typing import Any, Optional, Sequence
@@ -123,8 +125,9 @@ class HolonomicTrackedPlanner(Planner):
         """Per-episode preparation (default: nothing)."""
         return None
 
-    def desired_velocity(self, obs: Observation, context: EpisodeContext) -> np.ndarray:  # pragma: no cover
-        raise NotImplementedError
+    @abc.abstractmethod
+    def desired_velocity(self, obs: Observation, context: EpisodeContext) -> np.ndarray:
+        """The holonomic velocity (2,) the method wants for this step (world frame)."""
 
     # -- Planner API ------------------------------------------------------------------------
     def _make_context(self, scene_info: SceneInfo) -> EpisodeContext:

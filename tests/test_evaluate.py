@@ -161,3 +161,12 @@ def test_cli_joblib_multirun_two_planners(tmp_path):
     df = pd.concat([pd.read_parquet(f) for f in files])
     assert set(df["planner"]) == {"straight", "orca"} and len(df) == 4
     assert "[report]" in out.stdout
+
+
+@pytest.mark.slow
+def test_smoke_experiment_runs_every_planner(tmp_path):
+    sweep = tmp_path / "smoke"
+    out = _run_cli(["-m", "experiment=smoke", "suite.stop=1", f"hydra.sweep.dir={sweep}"], tmp_path)
+    assert out.returncode == 0, out.stderr[-3000:]
+    df = pd.concat([pd.read_parquet(f) for f in sweep.rglob("episodes.parquet")])
+    assert len(df) == 9 and (df["outcome"] != "error").all()

@@ -11,4 +11,4 @@ run:
 hydra:
   sweeper:
     params:
-      planner: sfm,orca
+      +variant: sogudiff,sogudiff_expert,sfm,orca,sicnav,sicnav_nonreactive,sicnav_np,mpc_cvmm,straight
