@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 
-from envs.scenarios.common import check_index
+from envs.scenarios.common import check_index, resting_crowd_scene
 from envs.types import DEFAULT_RADIUS, Scene
 
 SUITE = "circle_crossing"
@@ -53,22 +53,7 @@ def generate(index: int) -> Scene:
             raise RuntimeError(f"circle_crossing seed {seed}: pedestrian {i} could not be placed")
         agents.append((px, py, -px, -py))
     peds = np.array(agents[1:])
-    n = HUMAN_NUM
-    return Scene(
-        robot_start=np.array([0.0, -CIRCLE_RADIUS, np.pi / 2]),
-        goal=np.array([0.0, CIRCLE_RADIUS]),
-        ped_positions=peds[:, :2],
-        ped_velocities=np.zeros((n, 2)),
-        ped_goals=peds[:, 2:],
-        ped_pref_speeds=np.full(n, V_PREF),
-        ped_radii=np.full(n, radius),
-        ped_group_ids=np.full(n, -1, dtype=np.int64),
-        robot_speed=0.0,
-        robot_omega=0.0,
-        robot_radius=radius,
-        occupancy=None,
-        category="circle_crossing",
-        suite=SUITE,
-        index=index,
-        seed=seed,
-    )
+    return resting_crowd_scene(
+        robot_start=(0.0, -CIRCLE_RADIUS, np.pi / 2), goal=(0.0, CIRCLE_RADIUS), ped_positions=peds[:, :2],
+        ped_goals=peds[:, 2:], pref_speed=V_PREF, radius=radius, category="circle_crossing", suite=SUITE,
+        index=index, seed=seed)

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from envs.types import DEFAULT_RADIUS
+from envs.types import DEFAULT_RADIUS, Scene
 
 #: Episode time limit of the paper's environment (facts 2.1); used for the goal propagation.
 TIME_LIMIT = 25.0
@@ -73,3 +73,17 @@ def categorical(rng: np.random.Generator, table: dict[str, float]) -> str:
         if u < acc:
             return name
     return last
+
+
+def resting_crowd_scene(robot_start, goal, ped_positions, ped_goals, pref_speed: float, radius: float,
+                        category: str, suite: str, index: int, seed: int, meta: dict | None = None) -> Scene:
+    """A CrowdNav-style open scene: robot at rest, pedestrians at rest with their own goals, no groups, no map."""
+    ped_positions = np.asarray(ped_positions, dtype=np.float64).reshape(-1, 2)
+    n = ped_positions.shape[0]
+    return Scene(
+        robot_start=np.asarray(robot_start, dtype=np.float64), goal=np.asarray(goal, dtype=np.float64),
+        ped_positions=ped_positions, ped_velocities=np.zeros((n, 2)),
+        ped_goals=np.asarray(ped_goals, dtype=np.float64).reshape(-1, 2), ped_pref_speeds=np.full(n, pref_speed),
+        ped_radii=np.full(n, radius), ped_group_ids=np.full(n, -1, dtype=np.int64), robot_speed=0.0,
+        robot_omega=0.0, robot_radius=radius, occupancy=None, category=category, suite=suite, index=index,
+        seed=seed, meta=dict(meta or {}))

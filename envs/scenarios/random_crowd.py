@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 
-from envs.scenarios.common import check_index
+from envs.scenarios.common import check_index, resting_crowd_scene
 from envs.types import DEFAULT_RADIUS, Scene
 
 SUITE = "random_crowd"
@@ -78,23 +78,7 @@ def generate(index: int) -> Scene:
         starts.append(_draw_away(rng, starts, sep, f"start of pedestrian {i}", seed))
         goals.append(_draw_away(rng, goals, sep, f"goal of pedestrian {i}", seed))
 
-    n = human_num
-    return Scene(
-        robot_start=np.array([px, py, heading]),
-        goal=np.array([gx, gy]),
-        ped_positions=np.array(starts[1:]),
-        ped_velocities=np.zeros((n, 2)),
-        ped_goals=np.array(goals[1:]),
-        ped_pref_speeds=np.full(n, PREF_SPEED),
-        ped_radii=np.full(n, radius),
-        ped_group_ids=np.full(n, -1, dtype=np.int64),
-        robot_speed=0.0,
-        robot_omega=0.0,
-        robot_radius=radius,
-        occupancy=None,
-        category="random",
-        suite=SUITE,
-        index=index,
-        seed=seed,
-        meta={"human_num": n},
-    )
+    return resting_crowd_scene(
+        robot_start=(px, py, heading), goal=(gx, gy), ped_positions=np.array(starts[1:]),
+        ped_goals=np.array(goals[1:]), pref_speed=PREF_SPEED, radius=radius, category="random", suite=SUITE,
+        index=index, seed=seed, meta={"human_num": human_num})
