@@ -73,6 +73,26 @@ def suite_range(suite_cfg) -> tuple[str, int, int]:
     return name, start, stop
 
 
+def suite_indices(suite_cfg) -> tuple[str, list[int]]:
+    """(name, scene indices) of one job: the range of :func:`suite_range`, or every ``parts``-th index of it.
+
+    ``suite.parts`` = P > 1 with ``suite.part`` = k in [0, P) takes the indices
+    start + k, start + k + P, ...; interleaving balances easy and hard scenes, so P
+    jobs of one planner run in about the same time (for parallel launchers).  The
+    parts of a sweep land in separate job directories; reports pool them.
+    """
+    name, start, stop = suite_range(suite_cfg)
+    parts = suite_cfg.get("parts", 1)
+    part = suite_cfg.get("part", 0)
+    parts = 1 if parts is None else parts
+    part = 0 if part is None else part
+    if isinstance(parts, bool) or not isinstance(parts, int) or parts < 1:
+        raise ValueError(f"suite.parts = {parts!r}: must be an integer >= 1")
+    if isinstance(part, bool) or not isinstance(part, int) or not 0 <= part < parts:
+        raise ValueError(f"suite.part = {part!r}: must be an integer in [0, {parts}) (suite.parts = {parts})")
+    return name, list(range(start + part, stop, parts))
+
+
 def planner_style(planner_cfg) -> Optional[np.ndarray]:
     """The style vector of a style-aware planner config (key ``style``), or None."""
     if "style" not in planner_cfg or planner_cfg.style is None:
@@ -128,7 +148,7 @@ def evaluate(cfg: DictConfig, output_dir, planner=None) -> pd.DataFrame:
     from hydra.utils import instantiate
     from envs.scenarios import get_scene
 
-    suite, start, stop = suite_range(cfg.suite)
+    suite, indices = suite_indices(cfg.suite)
     validate_planner_config(cfg.planner)
     style = planner_style(cfg.planner)
     sim_cfg = sim_config(cfg.get("env"))
@@ -138,14 +158,14 @@ def evaluate(cfg: DictConfig, output_dir, planner=None) -> pd.DataFrame:
                                                  "seed": base_seed}), resolve=True)
     chash = config_hash(hashed)
     store = ResultStore(output_dir, chash, OmegaConf.to_yaml(cfg, resolve=True))
-    todo = [i for i in range(start, stop) if not store.has(suite, i, base_seed)]
+    todo = [i for i in indices if not store.has(suite, i, base_seed)]
     if planner is None:
         planner = instantiate(cfg.planner, _convert_="all")
     meta = getattr(planner, "metadata", None)
     name = getattr(meta, "name", None) or type(planner).__name__
     label = planner_label(cfg, name, style)
     commit = git_commit()
-    total = stop - start
+    total = len(indices)
     progress = None
     if bool(run.get("progress", True)) and todo:
         from tqdm import tqdm
@@ -155,6 +175,7 @@ def evaluate(cfg: DictConfig, output_dir, planner=None) -> pd.DataFrame:
     style_cols = {f"style_{a}": (float(style[i]) if style is not None else float("nan"))
                   for i, a in enumerate(STYLE_AXES)}
     last_flush = time.monotonic()
+    flush_cost = 0.0
     n_new = 0
     try:
         scenes = (get_scene(suite, i) for i in todo)
@@ -176,9 +197,12 @@ def evaluate(cfg: DictConfig, output_dir, planner=None) -> pd.DataFrame:
             n_new += 1
             if progress is not None:
                 progress.update(1)
-            if time.monotonic() - last_flush > float(run.get("flush_seconds", 2.0)):
+            # flush at most every flush_seconds, and never spend more than ~5 % of the run rewriting the file
+            if time.monotonic() - last_flush > max(float(run.get("flush_seconds", 2.0)), 20.0 * flush_cost):
+                t_flush = time.monotonic()
                 store.flush()
                 last_flush = time.monotonic()
+                flush_cost = last_flush - t_flush
     finally:
         store.flush()
         if progress is not None:

@@ -26,6 +26,8 @@ from __future__ import annotations
 import math
 import warnings
 import zlib
+from dataclasses import dataclass
+from functools import cached_property
 from typing import Iterable, Sequence
 
 import numpy as np
@@ -104,20 +106,39 @@ def _check_log(log: EpisodeLog) -> int:
     return T
 
 
-def _pre_action(log: EpisodeLog):
-    """The T pre-action states: robot position (T, 2), robot velocity (T, 2), ped positions and velocities (T, N, 2)."""
+@dataclass(frozen=True)
+class PreAction:
+    """The T pre-action states of a validated log, shared by all social metrics of one episode.
+
+    ``robot_pos`` (T, 2), ``robot_vel`` (T, 2), ``ped_pos`` and ``ped_vel`` (T, N, 2);
+    ``distances`` (T, N) centre-to-centre robot-pedestrian distances, computed on first use.
+    """
+
+    robot_pos: np.ndarray
+    robot_vel: np.ndarray
+    ped_pos: np.ndarray
+    ped_vel: np.ndarray
+
+    @cached_property
+    def distances(self) -> np.ndarray:
+        return _distances(self.robot_pos, self.ped_pos)
+
+
+def _pre_action(log: EpisodeLog) -> PreAction:
+    """Validate ``log`` and extract its T pre-action states (module docstring)."""
     T = _check_log(log)
     rs = np.asarray(log.robot_states, dtype=np.float64)[:T]
     robot_pos = rs[:, :2]
     robot_vel = rs[:, 3:4] * np.stack([np.cos(rs[:, 2]), np.sin(rs[:, 2])], axis=1)
     ped_pos = np.asarray(log.ped_positions, dtype=np.float64)[:T]
     ped_vel = np.asarray(log.ped_velocities, dtype=np.float64)[:T]
-    return robot_pos, robot_vel, ped_pos, ped_vel
+    return PreAction(robot_pos, robot_vel, ped_pos, ped_vel)
 
 
 def _distances(robot_pos: np.ndarray, ped_pos: np.ndarray) -> np.ndarray:
     """Centre-to-centre robot-pedestrian distances (T, N)."""
-    return np.linalg.norm(ped_pos - robot_pos[:, None, :], axis=2)
+    diff = ped_pos - robot_pos[:, None, :]
+    return np.sqrt(diff[..., 0] ** 2 + diff[..., 1] ** 2)
 
 
 # --- outcome and efficiency (facts 7.1) ----------------------------------------------------
@@ -153,8 +174,12 @@ def path_length(log: EpisodeLog) -> float:
     """PL (facts 7.1): sum of the robot's displacements over all T + 1 states of a successful episode, else NaN."""
     if not outcome_flags(log)["success"]:
         return float("nan")
-    pos = np.asarray(log.robot_states, dtype=np.float64)[:, :2]
-    return float(np.sum(np.linalg.norm(np.diff(pos, axis=0), axis=1)))
+    return _path_length(log)
+
+
+def _path_length(log: EpisodeLog) -> float:
+    step = np.diff(np.asarray(log.robot_states, dtype=np.float64)[:, :2], axis=0)
+    return float(np.sum(np.sqrt(step[:, 0] ** 2 + step[:, 1] ** 2)))
 
 
 # --- social metrics (facts 7.2) ------------------------------------------------------------
@@ -164,10 +189,14 @@ def mean_min_distance(log: EpisodeLog) -> float:
     Centre-to-centre, no radius subtracted, pedestrians only.  NaN without
     pedestrians or pre-action states.
     """
-    robot_pos, _, ped_pos, _ = _pre_action(log)
+    return _mean_min_distance(_pre_action(log))
+
+
+def _mean_min_distance(pa: PreAction) -> float:
+    ped_pos = pa.ped_pos
     if ped_pos.shape[0] == 0 or ped_pos.shape[1] == 0:
         return float("nan")
-    return float(np.mean(_distances(robot_pos, ped_pos).min(axis=1)))
+    return float(np.mean(pa.distances.min(axis=1)))
 
 
 def personal_space_intrusion(log: EpisodeLog) -> float:
@@ -175,12 +204,16 @@ def personal_space_intrusion(log: EpisodeLog) -> float:
 
     0 without pedestrians; NaN without pre-action states.
     """
-    robot_pos, _, ped_pos, _ = _pre_action(log)
+    return _personal_space_intrusion(_pre_action(log))
+
+
+def _personal_space_intrusion(pa: PreAction) -> float:
+    ped_pos = pa.ped_pos
     if ped_pos.shape[0] == 0:
         return float("nan")
     if ped_pos.shape[1] == 0:
         return 0.0
-    return float(np.mean(_distances(robot_pos, ped_pos).min(axis=1) < HALL_PERSONAL))
+    return float(np.mean(pa.distances.min(axis=1) < HALL_PERSONAL))
 
 
 def passing_side_bias(log: EpisodeLog) -> float:
@@ -194,11 +227,15 @@ def passing_side_bias(log: EpisodeLog) -> float:
     +1 = the robot was on the pedestrian's left, the right-hand convention for
     head-on (pass on the right) and overtaking (overtake on the left) alike.
     """
-    robot_pos, robot_vel, ped_pos, ped_vel = _pre_action(log)
+    return _passing_side_bias(_pre_action(log))
+
+
+def _passing_side_bias(pa: PreAction) -> float:
+    robot_pos, robot_vel, ped_pos, ped_vel = pa.robot_pos, pa.robot_vel, pa.ped_pos, pa.ped_vel
     T, N = ped_pos.shape[:2]
     if T == 0 or N == 0:
         return float("nan")
-    d = _distances(robot_pos, ped_pos)
+    d = pa.distances
     t_star = np.argmin(d, axis=0)  # (N,)
     j = np.arange(N)
     d_star = d[t_star, j]
@@ -247,7 +284,11 @@ def ttc_infraction_rate(log: EpisodeLog) -> float:
     velocities (:func:`time_to_contact`).  0 without pedestrians; NaN without
     pre-action states.
     """
-    robot_pos, robot_vel, ped_pos, ped_vel = _pre_action(log)
+    return _ttc_infraction_rate(_pre_action(log))
+
+
+def _ttc_infraction_rate(pa: PreAction) -> float:
+    robot_pos, robot_vel, ped_pos, ped_vel = pa.robot_pos, pa.robot_vel, pa.ped_pos, pa.ped_vel
     T, N = ped_pos.shape[:2]
     if T == 0:
         return float("nan")
@@ -265,7 +306,11 @@ def path_cutoff_rate(log: EpisodeLog) -> float:
     perpendicular distance is < D_int = 0.4572 m.  0 without pedestrians; NaN
     without pre-action states.
     """
-    robot_pos, _, ped_pos, ped_vel = _pre_action(log)
+    return _path_cutoff_rate(_pre_action(log))
+
+
+def _path_cutoff_rate(pa: PreAction) -> float:
+    robot_pos, ped_pos, ped_vel = pa.robot_pos, pa.ped_pos, pa.ped_vel
     T, N = ped_pos.shape[:2]
     if T == 0:
         return float("nan")
@@ -308,7 +353,11 @@ def group_split_rate(log: EpisodeLog) -> float:
     and its distance to the segment is < D_per = 1.2192 m.  A pair at the same
     point has no segment and is never split.
     """
-    robot_pos, _, ped_pos, ped_vel = _pre_action(log)
+    return _group_split_rate(_pre_action(log))
+
+
+def _group_split_rate(pa: PreAction) -> float:
+    robot_pos, ped_pos, ped_vel = pa.robot_pos, pa.ped_pos, pa.ped_vel
     pairs = group_pairs(ped_pos, ped_vel)
     if len(pairs) == 0:
         return float("nan")
@@ -337,18 +386,26 @@ def planner_latency(log: EpisodeLog) -> tuple[float, float]:
     lat = lat[np.isfinite(lat)]
     if lat.size == 0:
         return float("nan"), float("nan")
-    return float(np.median(lat)), float(np.percentile(lat, 95.0))
+    p50, p95 = np.percentile(lat, [50.0, 95.0])
+    return float(p50), float(p95)
 
 
 def episode_metrics(log: EpisodeLog) -> dict[str, float]:
-    """All per-episode metrics as a flat dict with the keys of :data:`METRIC_COLUMNS`."""
+    """All per-episode metrics as a flat dict with the keys of :data:`METRIC_COLUMNS`.
+
+    Same values as calling each metric function on ``log``; the log is validated
+    and its pre-action arrays (and distances) are built once for all of them.
+    """
     flags = outcome_flags(log)
+    pa = _pre_action(log)
     latency_median, latency_p95 = planner_latency(log)
+    success = flags["success"]
     out = {k: float(v) for k, v in flags.items()}
     out.update(
-        ttg=time_to_goal(log), pl=path_length(log), mean_d=mean_min_distance(log),
-        psi=personal_space_intrusion(log), psb=passing_side_bias(log), tcr=ttc_infraction_rate(log),
-        pcr=path_cutoff_rate(log), gsr=group_split_rate(log),
+        ttg=float(log.num_steps * log.dt) if success else float("nan"),
+        pl=_path_length(log) if success else float("nan"),
+        mean_d=_mean_min_distance(pa), psi=_personal_space_intrusion(pa), psb=_passing_side_bias(pa),
+        tcr=_ttc_infraction_rate(pa), pcr=_path_cutoff_rate(pa), gsr=_group_split_rate(pa),
         latency_median_ms=latency_median, latency_p95_ms=latency_p95, num_steps=float(log.num_steps))
     return {k: out[k] for k in METRIC_COLUMNS}
 

@@ -1,6 +1,8 @@
 """Speed benchmarks, printed as tables of medians (never asserted in unit tests).
 
-    python -m bench.perf env          # ORCA step, env step, env steps/s, evaluator overhead
+    python -m bench.perf env          # ORCA step, env step + observation, env steps/s
+    python -m bench.perf overhead     # evaluator overhead only (ORCA baseline) and the 500-episode job
+    python -m bench.perf joblib       # SFM + ORCA multirun: basic launcher vs joblib on 2 processes
     python -m bench.perf sogudiff     # one SoGuDiff planning step, per stage; act_batch vs act
     python -m bench.perf all
 
@@ -68,17 +70,27 @@ def bench_env(num_scenes: int = 50, repeats: int = 2000) -> None:
                 [[num_scenes, 1e6 * float(np.median(step_times)), 1e6 * float(np.quantile(step_times, 0.9)),
                   eps_steps / eps_time]])
 
-    # evaluator overhead for the ORCA baseline: the bare loop vs bench.evaluate.evaluate
+
+def bench_overhead(num_scenes: int = 100, repeats: int = 5) -> None:
+    """Evaluator overhead for the ORCA baseline: the bare env + planner loop vs ``bench.evaluate.evaluate``.
+
+    The bare loop is what any evaluation must do (scene, simulator, planner); the
+    evaluator adds metrics, latency timing, rows and the Parquet store.  Runs are
+    interleaved and the medians compared (target ratio <= 1.10), then the whole
+    500-episode ``random_crowd`` job is timed once (target <= 120 s on one core).
+    """
     from omegaconf import OmegaConf
 
     from baselines.orca_planner import OrcaPlanner
     from bench.evaluate import evaluate
     from bench.runner import scene_info
+    from envs.scenarios import get_scene
+    from envs.simulator import CrowdSim, SimConfig
 
-    def bare():
+    def bare(n):
         planner = OrcaPlanner()
         cfg = SimConfig()
-        for i in range(num_scenes):
+        for i in range(n):
             sc = get_scene("random_crowd", i)
             sim = CrowdSim(sc, cfg)
             planner.reset(scene_info(sc, cfg, 0, i))
@@ -86,26 +98,51 @@ def bench_env(num_scenes: int = 50, repeats: int = 2000) -> None:
                 v, w = planner.act(sim.observation())
                 sim.step(v, w)
 
-    def full(batch_size):
+    def full(n):
         cfg = OmegaConf.create({
             "planner": {"_target_": "baselines.orca_planner.OrcaPlanner"},
-            "suite": {"name": "random_crowd", "start": 0, "stop": num_scenes},
-            "env": {}, "run": {"batch_size": batch_size, "seed": 0, "save_logs": False, "progress": False},
+            "suite": {"name": "random_crowd", "start": 0, "stop": n},
+            "env": {}, "run": {"batch_size": 1, "seed": 0, "save_logs": False, "progress": False},
         })
         with tempfile.TemporaryDirectory() as d, contextlib.redirect_stdout(io.StringIO()):
             evaluate(cfg, d)
 
-    bare()  # warm-up (numba, imports)
-    tb, t1, t32 = [], [], []
-    for _ in range(5):
-        t0 = time.perf_counter(); bare(); tb.append(time.perf_counter() - t0)  # noqa: E702
-        t0 = time.perf_counter(); full(1); t1.append(time.perf_counter() - t0)  # noqa: E702
-        t0 = time.perf_counter(); full(32); t32.append(time.perf_counter() - t0)  # noqa: E702
-    b, f1, f32 = statistics.median(tb), statistics.median(t1), statistics.median(t32)
-    print_table(f"Evaluator overhead, ORCA baseline, {num_scenes} random_crowd episodes (median of 5)",
-                ["bare env+planner loop s", "bench.evaluate, one episode at a time s", "ratio",
-                 "bench.evaluate, 32 in lockstep s", "ratio", "target"],
-                [[b, f1, f"{f1 / b:.3f}", f32, f"{f32 / b:.3f}", "<= 1.10"]])
+    bare(5), full(5)  # warm-up (numba, imports)
+    tb, tf = [], []
+    for _ in range(repeats):
+        t0 = time.perf_counter(); bare(num_scenes); tb.append(time.perf_counter() - t0)  # noqa: E702
+        t0 = time.perf_counter(); full(num_scenes); tf.append(time.perf_counter() - t0)  # noqa: E702
+    b, f = statistics.median(tb), statistics.median(tf)
+    t0 = time.perf_counter(); full(500); t500 = time.perf_counter() - t0  # noqa: E702
+    print_table(f"Evaluator overhead, ORCA baseline, {num_scenes} random_crowd episodes (median of {repeats})",
+                ["bare env+planner loop s", "bench.evaluate s", "ratio", "target", "all 500 episodes s",
+                 "target s"],
+                [[b, f, f"{f / b:.3f}", "<= 1.10", t500, "<= 120"]])
+
+
+def bench_joblib(planners: tuple[str, ...] = ("sfm", "orca"), suite: str = "random_crowd", parts: int = 2) -> None:
+    """A Hydra multirun of ``planners`` on the whole ``suite``: the basic launcher (one process, jobs in
+    sequence) vs ``hydra/launcher=joblib`` on 2 processes, each job split into ``parts`` interleaved
+    parts (``suite.parts``).  Wall time of the whole command, start-up included; target ratio <= 0.60."""
+    import os
+    import subprocess
+    import sys
+
+    def multirun(launcher: str) -> float:
+        with tempfile.TemporaryDirectory() as d:
+            cmd = [sys.executable, "-m", "bench.evaluate", "-m", f"planner={','.join(planners)}",
+                   f"suite={suite}", f"suite.parts={parts}", f"suite.part={','.join(map(str, range(parts)))}",
+                   "run.progress=false", "run.report=false", f"hydra.sweep.dir={d}", f"hydra/launcher={launcher}"]
+            if launcher == "joblib":
+                cmd.append("hydra.launcher.n_jobs=2")
+            t0 = time.perf_counter()
+            subprocess.run(cmd, check=True, capture_output=True, env=dict(os.environ, HYDRA_FULL_ERROR="1"))
+            return time.perf_counter() - t0
+
+    seq, par = multirun("basic"), multirun("joblib")
+    print_table(f"Hydra multirun of {', '.join(planners)} on {suite} ({parts} parts each)",
+                ["basic launcher s", "joblib, 2 processes s", "ratio", "target"],
+                [[seq, par, f"{par / seq:.3f}", "<= 0.60"]])
 
 
 def bench_sogudiff(num_scenes: int = 8, steps: int = 20) -> None:
@@ -161,7 +198,7 @@ def bench_sogudiff(num_scenes: int = 8, steps: int = 20) -> None:
                 ["stage", "median ms", "p90 ms / note"], rows)
 
 
-SECTIONS = {"env": bench_env, "sogudiff": bench_sogudiff}
+SECTIONS = {"env": bench_env, "overhead": bench_overhead, "joblib": bench_joblib, "sogudiff": bench_sogudiff}
 
 
 def main(argv=None) -> None:

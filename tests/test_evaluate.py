@@ -110,11 +110,22 @@ def test_planner_errors_are_rows_and_job_goes_on(tmp_path, capsys):
     (job_cfg(style={"speed": 0.5}), "unknown style axis"),
     (job_cfg(guidance_weight=-1.0), "planner.guidance_weight"),
     (job_cfg(target="???"), "_target_"),
+    (OmegaConf.merge(job_cfg(), {"suite": {"parts": 2, "part": 2}}), "suite.part"),
+    (OmegaConf.merge(job_cfg(), {"suite": {"parts": 0}}), "suite.parts"),
 ])
 def test_bad_input_rejected_before_any_episode(tmp_path, cfg, match):
     with pytest.raises(ValueError, match=match):
         evaluate(cfg, tmp_path)
     assert not (tmp_path / "episodes.parquet").exists()
+
+
+def test_suite_parts_interleave_and_cover_the_range(tmp_path):
+    from bench.evaluate import suite_indices
+    parts = [suite_indices(OmegaConf.create({"name": "random_crowd", "start": 3, "stop": 10, "parts": 3, "part": k}))
+             for k in range(3)]
+    assert [p[1] for p in parts] == [[3, 6, 9], [4, 7], [5, 8]]
+    df = evaluate(OmegaConf.merge(job_cfg(stop=5), {"suite": {"parts": 2, "part": 1}}), tmp_path)
+    assert sorted(df["index"]) == [1, 3]
 
 
 def _run_cli(args, tmp_path, extra_env=None):

@@ -2,3 +2,5 @@
 name: circle_crossing
 start: 0
 stop: null
+parts: 1          # split the range into this many interleaved jobs (suite.part = 0..parts-1)
+part: 0
