@@ -28,6 +28,8 @@ val_every: 2000
 val_batches: 5
 save_every: 5000
 log_every: 100
+sensitive_scene_weight: 1   # repeat every demonstration of a style-sensitive scene this often per epoch (1 = off)
+sensitivity_threshold: 0.2  # m: a styled demonstration this far (largest waypoint gap) from all neutral ones of its scene
 norm_samples: 100000     # demonstrations used for the z-score statistics
 seed: 0
 split_seed: 42

@@ -284,3 +284,27 @@ def test_style_steering_on_synthetic_data(data_dir, tmp_path):
     assert right < left - 0.4, (right, left)
     assert far > close + 0.2, (far, close)
     assert slow < fast - 0.15, (slow, fast)
+
+
+def test_style_sensitive_scenes_and_their_weight(data_dir, tmp_path):
+    ds = DemoDataset(data_dir)
+    flag = ds.style_sensitive_scenes(0.2)
+    sid, style, mask = ds.arrays["scene_id"], ds.arrays["style"], ds.arrays["obstacle_mask"]
+    for s in np.unique(sid):
+        rows = sid == s
+        assert flag[rows].all() or not flag[rows].any()  # a property of the scene
+        has_ped = bool(mask[rows][:, 0].any())
+        if not has_ped and (np.abs(style[rows][:, 2]) < 0.3).all():
+            # a straight line under every style, up to 2 cm of noise and a yield slow-down of < 0.12 m
+            assert not flag[rows].any()
+        elif has_ped and (style[rows][:, 1] > 0.5).any():  # pass > 0.5 bends the path to -y, neutral bends it 0.35 m to +y
+            assert flag[rows].all()
+    assert 0 < flag.mean() < 1
+    with pytest.raises(ValueError, match="threshold"):
+        ds.style_sensitive_scenes(0.0)
+    plain = Trainer(make_cfg(data_dir, tmp_path / "a", *TINY_MODEL, "steps=1"))
+    weighted = Trainer(make_cfg(data_dir, tmp_path / "b", *TINY_MODEL, "steps=1", "sensitive_scene_weight=3"))
+    n_sensitive = int(flag[plain.train_idx].sum())
+    assert len(plain.epoch_idx) == len(plain.train_idx)
+    assert len(weighted.epoch_idx) == len(plain.train_idx) + 2 * n_sensitive
+    assert set(weighted.epoch_idx.tolist()) == set(plain.train_idx.tolist())

@@ -254,6 +254,37 @@ class DemoDataset:
         is_val = val_scene[inverse]
         return np.flatnonzero(~is_val), np.flatnonzero(is_val)
 
+    def style_sensitive_scenes(self, threshold: float = 0.2) -> np.ndarray:
+        """Per demonstration: whether its scene is *style-sensitive* (bool [K]).
+
+        A scene is style-sensitive when some styled (non-neutral) demonstration of it
+        is farther than ``threshold`` metres (largest waypoint distance) from every
+        neutral demonstration of the same scene, i.e. a style label changed what the
+        expert did there.  The flag is a property of the scene and its drawn styles
+        (the seeded expert is deterministic), never of one trajectory alone, so
+        weighting whole scenes by it leaves every conditional p(trajectory | scene,
+        style) of the data as it is and only shifts how often the model sees scenes
+        where the style axes matter.  Scenes without neutral demonstrations are not
+        flagged.
+        """
+        if not threshold > 0:
+            raise ValueError(f"threshold = {threshold!r}; allowed: > 0 (metres)")
+        a = self.arrays
+        sid, arm, traj = a["scene_id"], a["arm"], a["traj_xy"]
+        order = np.argsort(sid, kind="stable")
+        bounds = np.flatnonzero(np.diff(sid[order])) + 1
+        sensitive_scene = {}
+        for group in np.split(order, bounds):
+            neutral = group[arm[group] == ARMS["neutral"]]
+            styled = group[arm[group] != ARMS["neutral"]]
+            if len(neutral) == 0 or len(styled) == 0:
+                sensitive_scene[int(sid[group[0]])] = False
+                continue
+            # [S, N] largest waypoint distance between each styled and each neutral demonstration
+            d = np.linalg.norm(traj[styled][:, None] - traj[neutral][None], axis=-1).max(axis=-1)
+            sensitive_scene[int(sid[group[0]])] = bool((d.min(axis=1) > threshold).any())
+        return np.array([sensitive_scene[int(i)] for i in sid], dtype=bool)
+
     def norm_stats(self, indices: np.ndarray, max_samples: int = 100_000, seed: int = 0) -> NormStats:
         a = self.arrays
         return NormStats.from_arrays(a["traj_xy"][indices], a["start"][indices], a["goal"][indices],

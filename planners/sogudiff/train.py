@@ -150,17 +150,33 @@ class Trainer:
         self.scheduler = torch.optim.lr_scheduler.LambdaLR(
             self.optimizer, lambda s: lr_factor(s, int(cfg.warmup_steps), int(cfg.steps), float(cfg.lr),
                                                 float(cfg.lr_min)))
-        self.sampler = EpochSampler(self.train_idx, int(cfg.batch_size), int(cfg.seed))
+        self.epoch_idx = self._weighted_indices(cfg)
+        self.sampler = EpochSampler(self.epoch_idx, int(cfg.batch_size), int(cfg.seed))
         if resume_state is not None:
             self._restore(resume_state)
         self.val_set = self._validation_set()
+
+    def _weighted_indices(self, cfg: DictConfig) -> np.ndarray:
+        """Training indices of one epoch: every demonstration of a style-sensitive scene
+        (:meth:`DemoDataset.style_sensitive_scenes`) repeated ``sensitive_scene_weight`` times."""
+        weight = int(cfg.get("sensitive_scene_weight", 1))
+        if weight == 1:
+            return self.train_idx
+        sensitive = self.data.style_sensitive_scenes(float(cfg.get("sensitivity_threshold", 0.2)))
+        reps = np.where(sensitive[self.train_idx], weight, 1)
+        n_scenes = len(np.unique(self.data.arrays["scene_id"][self.train_idx[sensitive[self.train_idx]]]))
+        print(f"[train] style-sensitive scenes: {n_scenes} of "
+              f"{len(np.unique(self.data.arrays['scene_id'][self.train_idx]))} training scenes "
+              f"({int(sensitive[self.train_idx].sum())} demonstrations), weight {weight}", file=sys.stderr)
+        return np.repeat(self.train_idx, reps)
 
     # -- config and resume ----------------------------------------------------------------------------
     @staticmethod
     def _check_config(cfg: DictConfig) -> None:
         if cfg.get("data_dir") in (None, "???") or OmegaConf.is_missing(cfg, "data_dir"):
             raise ValueError("data_dir is required: python -m planners.sogudiff.train data_dir=<demonstration folder>")
-        positive = ("steps", "batch_size", "val_every", "save_every", "log_every", "val_batches", "threads")
+        positive = ("steps", "batch_size", "val_every", "save_every", "log_every", "val_batches", "threads",
+                    "sensitive_scene_weight")
         for key in positive:
             if int(cfg[key]) < 1:
                 raise ValueError(f"{key} = {cfg[key]!r}; allowed: an integer >= 1")
@@ -195,7 +211,7 @@ class Trainer:
         self.ema.model.load_state_dict(obj["ema"])
         self.optimizer.load_state_dict(ts["optimizer"])
         self.scheduler.load_state_dict(ts["scheduler"])
-        self.sampler = EpochSampler(self.train_idx, int(self.cfg.batch_size), int(self.cfg.seed),
+        self.sampler = EpochSampler(self.epoch_idx, int(self.cfg.batch_size), int(self.cfg.seed),
                                     **ts["sampler"])
         self.generator.set_state(ts["generator"])
         self.step = int(obj["step"])
