@@ -386,15 +386,24 @@ def planner_latency(log: EpisodeLog) -> tuple[float, float]:
     lat = lat[np.isfinite(lat)]
     if lat.size == 0:
         return float("nan"), float("nan")
-    p50, p95 = np.percentile(lat, [50.0, 95.0])
-    return float(p50), float(p95)
+    lat.sort()
+    return _sorted_percentile(lat, 50.0), _sorted_percentile(lat, 95.0)
+
+
+def _sorted_percentile(x: np.ndarray, q: float) -> float:
+    """``np.percentile(x, q)`` (linear interpolation) of an already sorted, non-empty array."""
+    pos = (x.size - 1) * q / 100.0
+    lo = int(math.floor(pos))
+    hi = min(lo + 1, x.size - 1)
+    return float(x[lo] + (x[hi] - x[lo]) * (pos - lo))
 
 
 def episode_metrics(log: EpisodeLog) -> dict[str, float]:
     """All per-episode metrics as a flat dict with the keys of :data:`METRIC_COLUMNS`.
 
-    Same values as calling each metric function on ``log``; the log is validated
-    and its pre-action arrays (and distances) are built once for all of them.
+    Same values as calling each metric function on ``log`` (up to summation order):
+    the log is validated once and the six social metrics come from one compiled
+    pass (:mod:`bench.metrics_kernel`).
     """
     flags = outcome_flags(log)
     pa = _pre_action(log)
@@ -404,10 +413,18 @@ def episode_metrics(log: EpisodeLog) -> dict[str, float]:
     out.update(
         ttg=float(log.num_steps * log.dt) if success else float("nan"),
         pl=_path_length(log) if success else float("nan"),
-        mean_d=_mean_min_distance(pa), psi=_personal_space_intrusion(pa), psb=_passing_side_bias(pa),
-        tcr=_ttc_infraction_rate(pa), pcr=_path_cutoff_rate(pa), gsr=_group_split_rate(pa),
+        **dict(zip(("mean_d", "psi", "psb", "tcr", "pcr", "gsr"), _social_fast(pa))),
         latency_median_ms=latency_median, latency_p95_ms=latency_p95, num_steps=float(log.num_steps))
     return {k: out[k] for k in METRIC_COLUMNS}
+
+
+def _social_fast(pa: PreAction) -> tuple:
+    from bench.metrics_kernel import social_metrics
+
+    return social_metrics(np.ascontiguousarray(pa.robot_pos), np.ascontiguousarray(pa.robot_vel),
+                          np.ascontiguousarray(pa.ped_pos), np.ascontiguousarray(pa.ped_vel),
+                          HALL_INTIMATE, HALL_PERSONAL, HALL_SOCIAL, PSB_MIN_SPEED, math.cos(PSB_MAX_ANGLE),
+                          TTC_THRESHOLD, CUTOFF_HORIZON, CUTOFF_MIN_SPEED, GROUP_MAX_SPEED_DIFF, GROUP_MIN_TOGETHER)
 
 
 # --- aggregation -----------------------------------------------------------------------------

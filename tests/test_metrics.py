@@ -360,3 +360,44 @@ def test_aggregate_is_fast():
     start = time.perf_counter()
     M.aggregate(df, ["planner_label"], n_boot=10000)
     assert time.perf_counter() - start < 5.0
+
+
+# --- the compiled pass of episode_metrics against the NumPy definitions -----------------------
+def _reference_social(log):
+    return {"mean_d": M.mean_min_distance(log), "psi": M.personal_space_intrusion(log),
+            "psb": M.passing_side_bias(log), "tcr": M.ttc_infraction_rate(log), "pcr": M.path_cutoff_rate(log),
+            "gsr": M.group_split_rate(log)}
+
+
+def _hand_built_logs():
+    pos, h, v = straight_robot()
+    yield make_log(pos, h, v, peds=[ped((8.0, -0.6), (-1.0, 0.0)), ped((8.0, 0.7), (-1.0, 0.0))])  # head-on, both sides
+    yield make_log(pos, h, v, peds=[ped((3.0, -1.0), (0.0, 0.5))])  # crossing
+    yield make_log(pos, h, v, peds=[ped((4.0, 0.8), (0.0, 0.0)), ped((4.0, -0.8), (0.0, 0.0))])  # standing pair
+    yield make_log(pos, h, v, peds=[ped((2.0, 0.5), (1.0, 0.0)), ped((2.0, -0.5), (1.0, 0.0))])  # walking pair
+    yield make_log(pos, h, v, peds=[ped((1.0, 0.0), (1.0, 0.0))])  # one pedestrian, no group possible
+    yield make_log(pos, h, v, peds=[])  # nobody
+    yield make_log(pos[:1], h, v, peds=[ped((1.0, 0.0), (1.0, 0.0), T=0)])  # T = 0
+    yield make_log(linear((0, 0), (0, 0), 10), 0.0, 0.0, peds=[ped((1.0, 0.0), (0.0, 0.0), T=10)])  # all still
+
+
+def test_episode_metrics_kernel_equals_the_numpy_definitions():
+    from baselines.orca_planner import OrcaPlanner
+    from bench.runner import run_episodes
+    from envs.scenarios import get_scene
+    from planners.simple import StraightToGoal
+
+    logs = list(_hand_built_logs())
+    scenes = [get_scene("random_crowd", i) for i in range(6)] + [get_scene("geometric_100", i) for i in range(0, 100, 9)]
+    for planner in (OrcaPlanner(), StraightToGoal()):
+        logs += [log for log, _ in run_episodes(planner, scenes)]
+    defined = {k: 0 for k in ("mean_d", "psi", "psb", "tcr", "pcr", "gsr")}
+    for log in logs:
+        got, want = M.episode_metrics(log), _reference_social(log)
+        for k, w in want.items():
+            if np.isnan(w):
+                assert np.isnan(got[k]), k
+            else:
+                assert got[k] == pytest.approx(w, rel=1e-12, abs=1e-12), k
+                defined[k] += w != 0
+    assert all(n > 0 for n in defined.values()), defined  # every metric was nonzero somewhere
