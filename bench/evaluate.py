@@ -28,15 +28,17 @@ import time
 from pathlib import Path
 from typing import Any, Optional
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import pandas as pd
 from omegaconf import DictConfig, ListConfig, OmegaConf
 
-from bench.runner import run_episodes
-from bench.store import ResultStore, config_hash
-from envs.simulator import SimConfig
-from envs.types import Outcome
 from planners.base import STYLE_AXES, validate_style
+
+if TYPE_CHECKING:  # the heavy modules are imported by the job itself, so that a launcher's parent starts fast
+    import pandas as pd
+
+    from envs.simulator import SimConfig
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 
@@ -134,6 +136,8 @@ def planner_label(cfg, name: str, style: Optional[np.ndarray]) -> str:
 
 
 def sim_config(env_cfg) -> SimConfig:
+    from envs.simulator import SimConfig
+
     kwargs = OmegaConf.to_container(env_cfg, resolve=True) if env_cfg is not None else {}
     allowed = {"dt", "time_limit", "goal_tolerance", "robot_visible", "num_observed"}
     unknown = sorted(set(kwargs) - allowed)
@@ -146,6 +150,9 @@ def sim_config(env_cfg) -> SimConfig:
 def evaluate(cfg: DictConfig, output_dir, planner=None) -> pd.DataFrame:
     """Run one evaluation job; returns the job's episode table (stored rows included)."""
     from hydra.utils import instantiate
+
+    from bench.runner import run_episodes
+    from bench.store import ResultStore, config_hash
     from envs.scenarios import get_scene
 
     suite, indices = suite_indices(cfg.suite)
@@ -215,6 +222,8 @@ def evaluate(cfg: DictConfig, output_dir, planner=None) -> pd.DataFrame:
 def summary_line(df: pd.DataFrame, label: str, suite: str, output_dir, n_new: int) -> str:
     if df.empty:
         return f"[{label}] no episodes stored in {output_dir}"
+    from envs.types import Outcome
+
     err = df["outcome"] == Outcome.ERROR.value
     ok = df[~err]
     n = len(ok)

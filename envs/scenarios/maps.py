@@ -27,10 +27,17 @@ import math
 from typing import Optional, Sequence
 
 import numpy as np
-from scipy import ndimage
 
 from envs.scenarios.common import categorical
 from envs.types import OccupancyMap
+
+
+def _ndimage():
+    """scipy.ndimage, imported on first use (keeps `import envs.scenarios` fast for map-free suites)."""
+    from scipy import ndimage
+
+    return ndimage
+
 
 #: Ego crop of the training maps (facts 2.4).
 CROP_CELLS = 50
@@ -356,7 +363,7 @@ def goal_reachable(occupied: np.ndarray, goal, robot_radius: float = 0.25,
     component touches the grid border (everything outside the crop is free).
     """
     radius_cells = (robot_radius + resolution / 2) / resolution
-    blocked = ndimage.binary_dilation(occupied, structure=disc_structure(radius_cells))
+    blocked = _ndimage().binary_dilation(occupied, structure=disc_structure(radius_cells))
     rows, cols = blocked.shape
 
     def cell(p):
@@ -368,7 +375,7 @@ def goal_reachable(occupied: np.ndarray, goal, robot_radius: float = 0.25,
         raise ValueError(f"goal_reachable: start {tuple(start)} lies outside the grid")
     if blocked[sr, sc]:
         return False
-    labels, _ = ndimage.label(~blocked, structure=np.ones((3, 3), dtype=bool))
+    labels, _ = _ndimage().label(~blocked, structure=np.ones((3, 3), dtype=bool))
     comp = labels == labels[sr, sc]
     gr, gc = cell(goal)
     if 0 <= gr < rows and 0 <= gc < cols:
