@@ -71,7 +71,7 @@ def bench_env(num_scenes: int = 50, repeats: int = 2000) -> None:
                   eps_steps / eps_time]])
 
 
-def bench_overhead(num_scenes: int = 100, repeats: int = 5) -> None:
+def bench_overhead(num_scenes: int = 100, repeats: int = 9) -> None:
     """Evaluator overhead for the ORCA baseline: the bare env + planner loop vs ``bench.evaluate.evaluate``.
 
     The bare loop is what any evaluation must do (scene, simulator, planner); the
@@ -113,11 +113,12 @@ def bench_overhead(num_scenes: int = 100, repeats: int = 5) -> None:
         t0 = time.perf_counter(); bare(num_scenes); tb.append(time.perf_counter() - t0)  # noqa: E702
         t0 = time.perf_counter(); full(num_scenes); tf.append(time.perf_counter() - t0)  # noqa: E702
     b, f = statistics.median(tb), statistics.median(tf)
+    paired = statistics.median(y / x for x, y in zip(tb, tf))  # each pair ran back to back: robust to drift
     t0 = time.perf_counter(); full(500); t500 = time.perf_counter() - t0  # noqa: E702
     print_table(f"Evaluator overhead, ORCA baseline, {num_scenes} random_crowd episodes (median of {repeats})",
-                ["bare env+planner loop s", "bench.evaluate s", "ratio", "target", "all 500 episodes s",
-                 "target s"],
-                [[b, f, f"{f / b:.3f}", "<= 1.10", t500, "<= 120"]])
+                ["bare env+planner loop s", "bench.evaluate s", "ratio of medians", "median paired ratio",
+                 "target", "all 500 episodes s", "target s"],
+                [[b, f, f"{f / b:.3f}", f"{paired:.3f}", "<= 1.10", t500, "<= 120"]])
 
 
 def bench_joblib(planners: tuple[str, ...] = ("sfm", "orca"), suite: str = "random_crowd", parts: int = 2) -> None:

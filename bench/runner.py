@@ -48,25 +48,30 @@ def episode_seed(base_seed: int, scene: Scene) -> int:
 
 
 def _finite_action(action) -> tuple[float, float]:
-    v, w = (float(x) for x in action)
+    v, w = action
+    v, w = float(v), float(w)
     if not (math.isfinite(v) and math.isfinite(w)):
         raise ValueError(f"planner returned a non-finite action (v, omega) = ({v!r}, {w!r})")
     return v, w
 
 
-def _step_info(planner, episode_id=None) -> dict:
+_NUMERIC = (int, float, bool, np.number)
+
+
+def _step_info(planner, episode_id=None, fn=None) -> dict:
     """Numeric per-step diagnostics: ``step_info_for(episode_id)`` in lockstep mode when the planner has it,
-    else ``step_info()``."""
-    fn = getattr(planner, "step_info_for", None) if episode_id is not None else None
+    else ``step_info()`` (``fn``: that bound method, looked up once per episode by the caller)."""
+    if fn is None:
+        fn = getattr(planner, "step_info_for", None) if episode_id is not None else None
     try:
         if fn is not None:
-            info = fn(episode_id) or {}
+            info = (fn(episode_id) if episode_id is not None else fn()) or {}
         else:
             fn = getattr(planner, "step_info", None)
             info = (fn() or {}) if fn is not None else {}
     except Exception:  # diagnostics must never break a run
         return {}
-    return {k: v for k, v in info.items() if isinstance(v, (int, float, bool, np.number))}
+    return {k: v for k, v in info.items() if isinstance(v, _NUMERIC)}
 
 
 def _run_single(planner, scene: Scene, config: SimConfig, seed: int) -> EpisodeLog:
@@ -77,15 +82,17 @@ def _run_single(planner, scene: Scene, config: SimConfig, seed: int) -> EpisodeL
         sim.mark_error(traceback.format_exc())
         return sim.log()
     obs = sim.observation()
+    info_fn = getattr(planner, "step_info", None)
+    clock = time.perf_counter
     while not sim.done:
-        t0 = time.perf_counter()
+        t0 = clock()
         try:
             v, w = _finite_action(planner.act(obs))
         except Exception:
             sim.mark_error(traceback.format_exc())
             break
-        latency = time.perf_counter() - t0
-        sim.step(v, w, latency=latency, info=_step_info(planner))
+        latency = clock() - t0
+        sim.step(v, w, latency=latency, info=_step_info(planner, fn=info_fn) if info_fn is not None else None)
         obs = sim.observation()
     return sim.log()
 
