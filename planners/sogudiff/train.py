@@ -17,6 +17,9 @@
   schedule, sampler position, RNG states) and ``ema.pt`` (EMA weights only, what ships).  Both carry
   the model config, the normalisation statistics and the code version; ``resume=true`` continues
   from ``last.pt`` (a different model config or cfg_mode in the same ``out_dir`` is refused).
+* Optional scene weighting (``sensitive_scene_weight`` > 1, off by default): every demonstration of a
+  style-sensitive scene (:meth:`DemoDataset.style_sensitive_scenes`) is repeated that often per
+  epoch; per scene, so the conditionals of the data are unchanged (the shipped checkpoint uses 4).
 * Logs: ``train_log.csv`` and ``val_log.csv`` in ``out_dir``; a tqdm progress bar.
 """
 
