@@ -26,8 +26,6 @@ from __future__ import annotations
 import math
 import warnings
 import zlib
-from dataclasses import dataclass
-from functools import cached_property
 from typing import Iterable, Sequence
 
 import numpy as np
@@ -106,39 +104,20 @@ def _check_log(log: EpisodeLog) -> int:
     return T
 
 
-@dataclass(frozen=True)
-class PreAction:
-    """The T pre-action states of a validated log, shared by all social metrics of one episode.
-
-    ``robot_pos`` (T, 2), ``robot_vel`` (T, 2), ``ped_pos`` and ``ped_vel`` (T, N, 2);
-    ``distances`` (T, N) centre-to-centre robot-pedestrian distances, computed on first use.
-    """
-
-    robot_pos: np.ndarray
-    robot_vel: np.ndarray
-    ped_pos: np.ndarray
-    ped_vel: np.ndarray
-
-    @cached_property
-    def distances(self) -> np.ndarray:
-        return _distances(self.robot_pos, self.ped_pos)
-
-
-def _pre_action(log: EpisodeLog) -> PreAction:
-    """Validate ``log`` and extract its T pre-action states (module docstring)."""
+def _pre_action(log: EpisodeLog):
+    """The T pre-action states: robot position (T, 2), robot velocity (T, 2), ped positions and velocities (T, N, 2)."""
     T = _check_log(log)
     rs = np.asarray(log.robot_states, dtype=np.float64)[:T]
     robot_pos = rs[:, :2]
     robot_vel = rs[:, 3:4] * np.stack([np.cos(rs[:, 2]), np.sin(rs[:, 2])], axis=1)
     ped_pos = np.asarray(log.ped_positions, dtype=np.float64)[:T]
     ped_vel = np.asarray(log.ped_velocities, dtype=np.float64)[:T]
-    return PreAction(robot_pos, robot_vel, ped_pos, ped_vel)
+    return robot_pos, robot_vel, ped_pos, ped_vel
 
 
 def _distances(robot_pos: np.ndarray, ped_pos: np.ndarray) -> np.ndarray:
     """Centre-to-centre robot-pedestrian distances (T, N)."""
-    diff = ped_pos - robot_pos[:, None, :]
-    return np.sqrt(diff[..., 0] ** 2 + diff[..., 1] ** 2)
+    return np.linalg.norm(ped_pos - robot_pos[:, None, :], axis=2)
 
 
 # --- outcome and efficiency (facts 7.1) ----------------------------------------------------
@@ -189,14 +168,10 @@ def mean_min_distance(log: EpisodeLog) -> float:
     Centre-to-centre, no radius subtracted, pedestrians only.  NaN without
     pedestrians or pre-action states.
     """
-    return _mean_min_distance(_pre_action(log))
-
-
-def _mean_min_distance(pa: PreAction) -> float:
-    ped_pos = pa.ped_pos
+    robot_pos, _, ped_pos, _ = _pre_action(log)
     if ped_pos.shape[0] == 0 or ped_pos.shape[1] == 0:
         return float("nan")
-    return float(np.mean(pa.distances.min(axis=1)))
+    return float(np.mean(_distances(robot_pos, ped_pos).min(axis=1)))
 
 
 def personal_space_intrusion(log: EpisodeLog) -> float:
@@ -204,16 +179,12 @@ def personal_space_intrusion(log: EpisodeLog) -> float:
 
     0 without pedestrians; NaN without pre-action states.
     """
-    return _personal_space_intrusion(_pre_action(log))
-
-
-def _personal_space_intrusion(pa: PreAction) -> float:
-    ped_pos = pa.ped_pos
+    robot_pos, _, ped_pos, _ = _pre_action(log)
     if ped_pos.shape[0] == 0:
         return float("nan")
     if ped_pos.shape[1] == 0:
         return 0.0
-    return float(np.mean(pa.distances.min(axis=1) < HALL_PERSONAL))
+    return float(np.mean(_distances(robot_pos, ped_pos).min(axis=1) < HALL_PERSONAL))
 
 
 def passing_side_bias(log: EpisodeLog) -> float:
@@ -227,15 +198,11 @@ def passing_side_bias(log: EpisodeLog) -> float:
     +1 = the robot was on the pedestrian's left, the right-hand convention for
     head-on (pass on the right) and overtaking (overtake on the left) alike.
     """
-    return _passing_side_bias(_pre_action(log))
-
-
-def _passing_side_bias(pa: PreAction) -> float:
-    robot_pos, robot_vel, ped_pos, ped_vel = pa.robot_pos, pa.robot_vel, pa.ped_pos, pa.ped_vel
+    robot_pos, robot_vel, ped_pos, ped_vel = _pre_action(log)
     T, N = ped_pos.shape[:2]
     if T == 0 or N == 0:
         return float("nan")
-    d = pa.distances
+    d = _distances(robot_pos, ped_pos)
     t_star = np.argmin(d, axis=0)  # (N,)
     j = np.arange(N)
     d_star = d[t_star, j]
@@ -284,11 +251,7 @@ def ttc_infraction_rate(log: EpisodeLog) -> float:
     velocities (:func:`time_to_contact`).  0 without pedestrians; NaN without
     pre-action states.
     """
-    return _ttc_infraction_rate(_pre_action(log))
-
-
-def _ttc_infraction_rate(pa: PreAction) -> float:
-    robot_pos, robot_vel, ped_pos, ped_vel = pa.robot_pos, pa.robot_vel, pa.ped_pos, pa.ped_vel
+    robot_pos, robot_vel, ped_pos, ped_vel = _pre_action(log)
     T, N = ped_pos.shape[:2]
     if T == 0:
         return float("nan")
@@ -306,11 +269,7 @@ def path_cutoff_rate(log: EpisodeLog) -> float:
     perpendicular distance is < D_int = 0.4572 m.  0 without pedestrians; NaN
     without pre-action states.
     """
-    return _path_cutoff_rate(_pre_action(log))
-
-
-def _path_cutoff_rate(pa: PreAction) -> float:
-    robot_pos, ped_pos, ped_vel = pa.robot_pos, pa.ped_pos, pa.ped_vel
+    robot_pos, _, ped_pos, ped_vel = _pre_action(log)
     T, N = ped_pos.shape[:2]
     if T == 0:
         return float("nan")
@@ -353,11 +312,7 @@ def group_split_rate(log: EpisodeLog) -> float:
     and its distance to the segment is < D_per = 1.2192 m.  A pair at the same
     point has no segment and is never split.
     """
-    return _group_split_rate(_pre_action(log))
-
-
-def _group_split_rate(pa: PreAction) -> float:
-    robot_pos, ped_pos, ped_vel = pa.robot_pos, pa.ped_pos, pa.ped_vel
+    robot_pos, _, ped_pos, ped_vel = _pre_action(log)
     pairs = group_pairs(ped_pos, ped_vel)
     if len(pairs) == 0:
         return float("nan")
@@ -405,26 +360,22 @@ def episode_metrics(log: EpisodeLog) -> dict[str, float]:
     the log is validated once and the six social metrics come from one compiled
     pass (:mod:`bench.metrics_kernel`).
     """
+    from bench.metrics_kernel import social_metrics
+
     flags = outcome_flags(log)
-    pa = _pre_action(log)
+    robot_pos, robot_vel, ped_pos, ped_vel = (np.ascontiguousarray(a) for a in _pre_action(log))
+    social = social_metrics(robot_pos, robot_vel, ped_pos, ped_vel, HALL_INTIMATE, HALL_PERSONAL, HALL_SOCIAL,
+                            PSB_MIN_SPEED, math.cos(PSB_MAX_ANGLE), TTC_THRESHOLD, CUTOFF_HORIZON, CUTOFF_MIN_SPEED,
+                            GROUP_MAX_SPEED_DIFF, GROUP_MIN_TOGETHER)
     latency_median, latency_p95 = planner_latency(log)
     success = flags["success"]
     out = {k: float(v) for k, v in flags.items()}
     out.update(
         ttg=float(log.num_steps * log.dt) if success else float("nan"),
         pl=_path_length(log) if success else float("nan"),
-        **dict(zip(("mean_d", "psi", "psb", "tcr", "pcr", "gsr"), _social_fast(pa))),
+        **dict(zip(("mean_d", "psi", "psb", "tcr", "pcr", "gsr"), social)),
         latency_median_ms=latency_median, latency_p95_ms=latency_p95, num_steps=float(log.num_steps))
     return {k: out[k] for k in METRIC_COLUMNS}
-
-
-def _social_fast(pa: PreAction) -> tuple:
-    from bench.metrics_kernel import social_metrics
-
-    return social_metrics(np.ascontiguousarray(pa.robot_pos), np.ascontiguousarray(pa.robot_vel),
-                          np.ascontiguousarray(pa.ped_pos), np.ascontiguousarray(pa.ped_vel),
-                          HALL_INTIMATE, HALL_PERSONAL, HALL_SOCIAL, PSB_MIN_SPEED, math.cos(PSB_MAX_ANGLE),
-                          TTC_THRESHOLD, CUTOFF_HORIZON, CUTOFF_MIN_SPEED, GROUP_MAX_SPEED_DIFF, GROUP_MIN_TOGETHER)
 
 
 # --- aggregation -----------------------------------------------------------------------------
