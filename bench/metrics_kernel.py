@@ -118,7 +118,6 @@ def social_metrics(robot_pos, robot_vel, ped_pos, ped_vel, d_int, d_per, d_soc, 
     pi = np.empty(n_pairs, np.int64)
     pj = np.empty(n_pairs, np.int64)
     k = 0
-    n_groups = 0
     for i in range(N):
         for j in range(i + 1, N):
             together = 0

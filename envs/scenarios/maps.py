@@ -32,13 +32,6 @@ from envs.scenarios.common import categorical
 from envs.types import OccupancyMap
 
 
-def _ndimage():
-    """scipy.ndimage, imported on first use (keeps `import envs.scenarios` fast for map-free suites)."""
-    from scipy import ndimage
-
-    return ndimage
-
-
 #: Ego crop of the training maps (facts 2.4).
 CROP_CELLS = 50
 CROP_RESOLUTION = 0.2
@@ -362,8 +355,10 @@ def goal_reachable(occupied: np.ndarray, goal, robot_radius: float = 0.25,
     the goal's cell.  A goal outside the grid counts as reachable when that
     component touches the grid border (everything outside the crop is free).
     """
+    from scipy import ndimage  # imported here: `import envs.scenarios` stays fast for map-free suites
+
     radius_cells = (robot_radius + resolution / 2) / resolution
-    blocked = _ndimage().binary_dilation(occupied, structure=disc_structure(radius_cells))
+    blocked = ndimage.binary_dilation(occupied, structure=disc_structure(radius_cells))
     rows, cols = blocked.shape
 
     def cell(p):
@@ -375,7 +370,7 @@ def goal_reachable(occupied: np.ndarray, goal, robot_radius: float = 0.25,
         raise ValueError(f"goal_reachable: start {tuple(start)} lies outside the grid")
     if blocked[sr, sc]:
         return False
-    labels, _ = _ndimage().label(~blocked, structure=np.ones((3, 3), dtype=bool))
+    labels, _ = ndimage.label(~blocked, structure=np.ones((3, 3), dtype=bool))
     comp = labels == labels[sr, sc]
     gr, gc = cell(goal)
     if 0 <= gr < rows and 0 <= gc < cols:

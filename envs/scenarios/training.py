@@ -94,13 +94,6 @@ from envs.scenarios.common import categorical, check_index, pedestrians_from_sta
 from envs.types import DEFAULT_RADIUS, Scene
 
 
-def _ndimage():
-    """scipy.ndimage, imported on first use (keeps `import envs.scenarios` fast for map-free suites)."""
-    from scipy import ndimage
-
-    return ndimage
-
-
 SUITE = "training"
 SEED_OFFSET = 2_000_000
 MAX_SCENE_ATTEMPTS = 20
@@ -172,8 +165,10 @@ class _Placement:
         self.groups: list[int] = []
         self._next_group = 0
         if grid is not None:
-            self._spot = np.pad(_ndimage().binary_dilation(grid, structure=_BOX5), 2)
-            self._path = np.pad(_ndimage().binary_dilation(grid, structure=_BOX3), 1)
+            from scipy import ndimage  # imported here: keeps `import envs.scenarios` fast
+
+            self._spot = np.pad(ndimage.binary_dilation(grid, structure=_BOX5), 2)
+            self._path = np.pad(ndimage.binary_dilation(grid, structure=_BOX3), 1)
         gnorm = math.hypot(goal[0], goal[1])
         self.length = gnorm
         self.d = (goal[0] / (gnorm + 1e-6), goal[1] / (gnorm + 1e-6))
