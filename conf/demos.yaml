@@ -1,6 +1,8 @@
 # python -m planners.sogudiff.demos  (one job = one shard; sweep shard=... for the whole data set)
 out_dir: data/demos/single_axis
 arm: single_axis          # single_axis (released model's labels) | joint (ablation)
+source: training          # training (the paper's stream) | training_encounters (pass-axis supplement)
+axes: [prox, pass, yield, group]   # single_axis arm: the axis of each styled draw, uniform over these
 shard: 0
 scenes_per_shard: 250     # training-suite scenes [first_scene + shard*scenes_per_shard, ...)
 first_scene: 0

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from omegaconf import OmegaConf
 
-from planners.sogudiff.demos import ARMS, draw_styles, generate_shard
+from planners.sogudiff.demos import ARMS, draw_styles, generate_shard, generator_config
 from planners.sogudiff.demos_card import build_manifest, card
 
 
@@ -51,3 +51,32 @@ def test_shard_is_deterministic_resumable_and_pinned(tmp_path):
     assert manifest["samples"] == K and manifest["shards"] == ["shard_00000.npz"]
     assert json.loads((tmp_path / "a" / "manifest.json").read_text())["counts"] == manifest["counts"]
     assert "single-axis labels" in card(manifest)
+
+
+def test_axes_restrict_the_single_axis_draws():
+    rng = np.random.default_rng(1)
+    draws = draw_styles(rng, "single_axis", 300, axes=["pass"])
+    styled = np.array([s for s, _ in draws[1:]])
+    assert np.all(styled[:, [0, 2, 3]] == 0) and np.all(styled[:, 1] != 0)
+    assert styled[:, 1].min() < -0.9 and styled[:, 1].max() > 0.9  # U(-1, 1)
+    two = np.array([s for s, _ in draw_styles(rng, "single_axis", 300, axes=["prox", "group"])[1:]])
+    assert np.all(two[:, [1, 2]] == 0) and (two[:, 0] != 0).any() and (two[:, 3] != 0).any()
+    for bad in (["pass", "pass"], [], ["speed"]):
+        with pytest.raises(ValueError, match="axes"):
+            draw_styles(rng, "single_axis", 3, axes=bad)
+
+
+def test_encounter_source_and_axes_are_pinned_only_when_not_default(tmp_path):
+    assert "source" not in generator_config(demo_cfg(tmp_path))
+    assert "axes" not in generator_config(demo_cfg(tmp_path, axes=["prox", "pass", "yield", "group"]))
+    cfg = demo_cfg(tmp_path / "enc", source="training_encounters", axes=["pass"], scenes_per_shard=2)
+    gen = generator_config(cfg)
+    assert gen["source"] == "training_encounters" and gen["axes"] == ["pass"]
+    path = generate_shard(cfg)
+    with np.load(path) as z:
+        styled = z["style"][z["arm"] == ARMS["axis"]]
+        assert len(styled) and np.all(styled[:, [0, 2, 3]] == 0) and np.all(styled[:, 1] != 0)
+    with pytest.raises(ValueError, match="different generator config"):
+        generate_shard(demo_cfg(tmp_path / "enc", shard=1, scenes_per_shard=2))
+    with pytest.raises(ValueError, match="source"):
+        generate_shard(demo_cfg(tmp_path / "x", source="geometric"))

@@ -24,13 +24,14 @@ def _signature(scene: Scene) -> bytes:
 # --------------------------------------------------------------------------------------
 def test_list_and_sizes():
     assert list_suites() == ["circle_crossing", "geometric", "geometric_100", "geometric_fig4", "random_crowd",
-                             "training"]
+                             "training", "training_encounters"]
     assert suite_size("random_crowd") == 500
     assert suite_size("geometric_fig4") == 4
     assert suite_size("geometric") == 500
     assert suite_size("geometric_100") == 100
     assert suite_size("circle_crossing") == 500
     assert suite_size("training") is None
+    assert suite_size("training_encounters") is None
 
 
 def test_figure_scenes_are_the_named_geometric_scenes():
@@ -475,3 +476,35 @@ def test_training_non_trivial_mix_option():
     for s in mixed[:50]:
         assert s.meta["non_trivial"] == training.line_of_sight_blocked(
             None if s.occupancy is None else s.occupancy.grid, s.goal)
+
+
+# --------------------------------------------------------------------------------------
+# training_encounters (pass-axis supplement)
+# --------------------------------------------------------------------------------------
+def test_encounter_scenes_put_an_open_encounter_on_the_goal_line():
+    from envs.scenarios import encounters as E
+
+    scenes = [get_scene("training_encounters", i) for i in range(120)]
+    assert get_scene("training_encounters", 7).same_as(scenes[7])
+    cats = {s.category for s in scenes}
+    assert cats == {"head_on", "overtake"}
+    assert 0.55 < np.mean([s.category == "head_on" for s in scenes]) < 0.85
+    for s in scenes:
+        assert s.suite == "training_encounters" and s.seed == E.SEED_OFFSET + s.index
+        assert not s.meta["fallback"] and s.num_pedestrians >= 1
+        assert E.GOAL_DISTANCE[0] - 1e-9 <= np.linalg.norm(s.goal) <= E.GOAL_DISTANCE[1] + 1e-9
+        assert abs(np.arctan2(s.goal[1], s.goal[0])) <= E.GOAL_BEARING + 1e-9
+        assert abs(s.robot_omega) <= E.W0_MAX and 0.0 <= s.robot_speed <= 1.0
+        assert np.linalg.norm(s.ped_positions, axis=1).min() >= 0.8
+        d = s.goal / np.linalg.norm(s.goal)
+        along = s.ped_positions @ d
+        lateral = np.abs(s.ped_positions @ np.array([-d[1], d[0]]))
+        v_along = s.ped_velocities @ d
+        on_line = (lateral < 1.5) & (along > 1.0)
+        if s.category == "head_on":  # someone walks against the goal direction on the robot's line
+            assert np.any(on_line & (v_along < -0.3)), s.index
+        else:  # someone ahead walks with it, slower than the robot's top speed
+            assert np.any(on_line & (v_along >= -1e-9) & (v_along < 0.65)), s.index
+        occupied = np.zeros((50, 50), bool) if s.occupancy is None else s.occupancy.grid.copy()
+        maps.draw_discs(occupied, s.ped_positions, 0.5, 0.2, (-5.0, -5.0))
+        assert maps.goal_reachable(occupied, s.goal), s.index

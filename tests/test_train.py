@@ -12,7 +12,7 @@ import pytest
 import torch
 from hydra import compose, initialize_config_dir
 
-from planners.sogudiff.dataset import DemoDataset, EpochSampler
+from planners.sogudiff.dataset import SCENE_ID_STRIDE, DemoDataset, EpochSampler
 from planners.sogudiff.model import load_checkpoint
 from planners.sogudiff.runtime import GuidedSampler
 from planners.sogudiff.train import MASK_NAMES, Trainer, draw_masks, lr_factor, mask_probabilities, train
@@ -136,6 +136,32 @@ def test_dataset_loads_filters_and_splits_by_scene(data_dir):
     assert x.mean(0).abs().max() < 1e-3 and (x.std(0) - 1).abs().max() < 0.01
     np.testing.assert_allclose(stats.denormalize_traj(all_b["x0"][:3].numpy()), ds.arrays["traj_xy"][train_idx[:3]],
                                atol=1e-5)
+
+
+def test_dataset_of_several_folders_keeps_their_scenes_apart(data_dir, tmp_path):
+    other = write_synthetic_dataset(tmp_path / "other", scenes=40, shards=2, seed=5)
+    one, two = DemoDataset(data_dir), DemoDataset(other)
+    both = DemoDataset([str(data_dir), other])
+    assert len(both) == len(one) + len(two) and both.maps.shape[0] == one.maps.shape[0] + two.maps.shape[0]
+    # both folders number their scenes from 0; the second folder's ids are offset, so no scene is shared
+    assert set(one.arrays["scene_id"]) & set(two.arrays["scene_id"])
+    ids = both.arrays["scene_id"]
+    assert len(np.unique(ids)) == len(np.unique(one.arrays["scene_id"])) + len(np.unique(two.arrays["scene_id"]))
+    tail = slice(len(one), None)
+    np.testing.assert_array_equal(ids[tail], two.arrays["scene_id"] + SCENE_ID_STRIDE)
+    np.testing.assert_array_equal(both.arrays["traj_xy"][tail], two.arrays["traj_xy"])
+    np.testing.assert_array_equal(both.maps[both.arrays["scene_map_index"][tail]], two.maps[two.arrays["scene_map_index"]])
+    train_idx, val_idx = both.split(0.2, 10_000, seed=42)
+    assert not set(ids[train_idx]) & set(ids[val_idx])
+    with pytest.raises(ValueError, match="twice"):
+        DemoDataset([data_dir, data_dir])
+    with pytest.raises(ValueError, match="empty list"):
+        DemoDataset([])
+    with pytest.raises(ValueError, match="not a directory"):
+        DemoDataset([data_dir, tmp_path / "nope"])
+    cfg = make_cfg(f"[{data_dir},{other}]", tmp_path / "run", "steps=2", "batch_size=8", "val_every=2",
+                   "save_every=2", "log_every=1", "val_batches=1")
+    assert list(cfg.data_dir) == [str(data_dir), str(other)]
 
 
 def test_dataset_errors(tmp_path, data_dir):

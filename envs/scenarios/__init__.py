@@ -12,6 +12,8 @@ name                      size     module
                                    (passing 345, group 70, yield 190, overtaking 425)
 ``circle_crossing``       500      :mod:`envs.scenarios.circle_crossing` (CrowdNav test set)
 ``training``              None     :mod:`envs.scenarios.training` (unbounded stream)
+``training_encounters``   None     :mod:`envs.scenarios.encounters` (unbounded; head-on and
+                                   overtaking encounters for the pass axis's demonstrations)
 ``yaml:<path>``           file     :mod:`envs.scenarios.yaml_suite` (a user's own scenes)
 ========================  =======  ======================================================
 """
@@ -20,7 +22,7 @@ from __future__ import annotations
 
 from typing import Callable, Iterator, Optional
 
-from envs.scenarios import circle_crossing, geometric, random_crowd, training
+from envs.scenarios import circle_crossing, encounters, geometric, random_crowd, training
 from envs.scenarios.common import check_index
 from envs.scenarios.yaml_suite import dump_yaml_suite, load_yaml_scene, load_yaml_suite, yaml_suite_size
 from envs.types import Scene
@@ -48,6 +50,7 @@ _SUITES: dict[str, tuple[Optional[int], Callable[[int], Scene]]] = {
     "geometric_fig4": (len(FIGURE_SCENES), _figure_scene),
     "random_crowd": (random_crowd.SIZE, random_crowd.generate),
     "training": (None, training.generate),
+    "training_encounters": (None, encounters.generate),
 }
 
 

@@ -1,6 +1,7 @@
 """Demonstration data set loader and normalisation statistics (sogudiff-facts 3.7, 4.1).
 
-A data-set directory holds ``manifest.json`` (``{"shards": [file names], "counts": {...},
+A data set is one directory, or a list of them (e.g. the ``training`` demonstrations plus the
+pass-axis supplement from ``training_encounters``).  A directory holds ``manifest.json`` (``{"shards": [file names], "counts": {...},
 "generator": {...}}``) and shard files ``shard_XXXXX.npz``.  Each shard has K demonstrations from
 S unique scenes:
 
@@ -162,57 +163,80 @@ def validate_cond(cond: dict, batch: Optional[int] = None) -> int:
     return int(b)
 
 
+#: Scene ids of the i-th directory of a multi-directory data set are offset by ``i * SCENE_ID_STRIDE`` so that
+#: scenes of different sources (each numbered from 0) never share an id in the by-scene split.
+SCENE_ID_STRIDE = 1 << 40
+
+
 class DemoDataset:
-    """All shards of a data-set directory, concatenated in memory (maps stored once per scene)."""
+    """All shards of one data-set directory, or of several (a list), concatenated in memory (maps stored
+    once per scene).  With several directories, ``scene_id`` of directory ``i`` is offset by
+    ``i * SCENE_ID_STRIDE``, so the train / validation split stays by scene."""
 
     def __init__(self, data_dir, arms: Optional[Sequence[str]] = None):
-        self.data_dir = Path(data_dir)
-        if not self.data_dir.is_dir():
-            raise ValueError(f"data_dir = {str(data_dir)!r} is not a directory; point data_dir at a folder made by "
-                             f"`python -m planners.sogudiff.demos`")
-        shards = self._shard_files()
+        dirs = [data_dir] if isinstance(data_dir, (str, Path)) else list(data_dir)
+        if not dirs:
+            raise ValueError("data_dir: an empty list; give a folder made by `python -m planners.sogudiff.demos` "
+                             "or a list of them")
+        self.data_dirs = [Path(d) for d in dirs]
+        self.data_dir = self.data_dirs[0]
+        for d in self.data_dirs:
+            if not d.is_dir():
+                raise ValueError(f"data_dir = {str(d)!r} is not a directory; point data_dir at a folder made by "
+                                 f"`python -m planners.sogudiff.demos` (or a list of them)")
+        if len(set(self.data_dirs)) != len(self.data_dirs):
+            raise ValueError(f"data_dir lists a folder twice: {[str(d) for d in self.data_dirs]}")
         if arms is not None:
             unknown = [a for a in arms if a not in ARMS]
             if unknown:
                 raise ValueError(f"arms: unknown arm(s) {unknown}; allowed: {list(ARMS)}")
         keep_codes = None if arms is None else np.array([ARMS[a] for a in arms], dtype=np.int8)
         parts = {k: [] for k in FIELDS}
-        maps, map_offset = [], 0
-        for path in shards:
-            data = self._read_shard(path)
-            sel = np.ones(data["arm"].shape[0], bool) if keep_codes is None else np.isin(data["arm"], keep_codes)
-            for k in FIELDS:
-                v = data[k][sel]
-                if k == "scene_map_index":
-                    v = v.astype(np.int64) + map_offset
-                parts[k].append(v)
-            maps.append(data["maps"])
-            map_offset += data["maps"].shape[0]
+        maps, map_offset, n_shards = [], 0, 0
+        self.manifests = []
+        for dir_index, directory in enumerate(self.data_dirs):
+            shards, manifest = self._shard_files(directory)
+            self.manifests.append(manifest)
+            n_shards += len(shards)
+            for path in shards:
+                data = self._read_shard(path)
+                sel = np.ones(data["arm"].shape[0], bool) if keep_codes is None else np.isin(data["arm"], keep_codes)
+                for k in FIELDS:
+                    v = data[k][sel]
+                    if k == "scene_map_index":
+                        v = v.astype(np.int64) + map_offset
+                    elif k == "scene_id":
+                        v = v + np.int64(dir_index) * SCENE_ID_STRIDE
+                    parts[k].append(v)
+                maps.append(data["maps"])
+                map_offset += data["maps"].shape[0]
+        self.manifest = self.manifests[0]
         self.arrays = {k: np.concatenate(v) for k, v in parts.items()}
         self.maps = np.concatenate(maps) if maps else np.zeros((0, 50, 50), np.uint8)
         self.arms = tuple(arms) if arms is not None else tuple(ARMS)
         if len(self) == 0:
-            raise ValueError(f"{self.data_dir}: no demonstrations of arms {list(self.arms)} in {len(shards)} shard(s)")
+            raise ValueError(f"{[str(d) for d in self.data_dirs]}: no demonstrations of arms {list(self.arms)} in "
+                             f"{n_shards} shard(s)")
 
-    def _shard_files(self) -> list[Path]:
-        manifest = self.data_dir / "manifest.json"
+    @staticmethod
+    def _shard_files(data_dir: Path) -> tuple[list[Path], dict]:
+        manifest = data_dir / "manifest.json"
         if manifest.exists():
             try:
                 meta = json.loads(manifest.read_text())
                 names = meta["shards"]
             except (json.JSONDecodeError, KeyError, TypeError) as err:
                 raise ValueError(f"{manifest}: expected JSON with a 'shards' list of file names ({err})") from err
-            self.manifest = meta
         else:
-            names = sorted(p.name for p in self.data_dir.glob("shard_*.npz"))
-            self.manifest = {"shards": names, "counts": {}, "generator": {}}
+            names = sorted(p.name for p in data_dir.glob("shard_*.npz"))
+            meta = {"shards": names, "counts": {}, "generator": {}}
         if not names:
-            raise ValueError(f"{self.data_dir}: no shards (manifest.json 'shards' is empty and no shard_*.npz)")
-        paths = [self.data_dir / n for n in names]
+            raise ValueError(f"{data_dir}: no shards (manifest.json 'shards' is empty and no shard_*.npz)")
+        paths = [data_dir / n for n in names]
         missing = [str(p) for p in paths if not p.exists()]
         if missing:
-            raise ValueError(f"{self.data_dir}: shard file(s) listed in the manifest are missing: {missing[:5]}")
-        return paths
+            raise ValueError(f"{data_dir}: shard file(s) listed in the manifest are missing: {missing[:5]}")
+        return paths, meta
 
     @staticmethod
     def _read_shard(path: Path) -> dict:

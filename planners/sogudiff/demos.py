@@ -6,10 +6,15 @@ locally (joblib) or on a cluster (submitit)::
     python -m planners.sogudiff.demos -m shard='range(0,48)' hydra/launcher=joblib   # ~100k single-axis demos
     python -m planners.sogudiff.demos arm=joint out_dir=data/demos/joint shard=0     # the joint-label ablation arm
     python -m planners.sogudiff.demos_card data/demos/single_axis                    # manifest + data-set card
+    python -m planners.sogudiff.demos -m shard='range(0,32)' source=training_encounters axes=[pass] \
+        out_dir=data/demos/pass_encounters hydra/launcher=joblib                      # the pass-axis supplement
 
 Per scene (paper Sec. IV-D, sogudiff-facts 3.6): the neutral style plus
 ``styles_per_scene - 1`` further styles.  Arm ``single_axis``: one axis drawn
-uniformly, its value U(-1, 1), the others 0 (the released model's labels).  Arm
+uniformly from ``axes`` (default all four), its value U(-1, 1), the others 0 (the
+released model's labels).  Scenes come from the ``training`` stream, or from
+``source=training_encounters`` (:mod:`envs.scenarios.encounters`, head-on and
+overtaking encounters whose passing side is open) for the pass-axis supplement.  Arm
 ``joint``: all four axes U(-1, 1), or a random corner (+-1)^4 with probability
 ``corner_prob``.  The :class:`~planners.sogudiff.expert.SamplingExpert` returns
 several distinct low-cost modes per (scene, style); each mode is one
@@ -35,6 +40,7 @@ import os
 import sys
 import time
 from pathlib import Path
+from typing import Sequence
 
 import numpy as np
 from omegaconf import DictConfig, OmegaConf
@@ -42,18 +48,32 @@ from omegaconf import DictConfig, OmegaConf
 GENERATOR_VERSION = 1
 ARMS = {"neutral": 0, "axis": 1, "joint": 2, "corner": 3}
 ARM_CHOICES = ("single_axis", "joint")
+SUITE_CHOICES = ("training", "training_encounters")
+AXES = ("prox", "pass", "yield", "group")
 NUM_SLOTS = 10
 
 
-def draw_styles(rng: np.random.Generator, arm: str, n: int, corner_prob: float = 0.2) -> list[tuple[np.ndarray, int]]:
-    """``n`` (style, arm code) pairs for one scene: neutral first, then ``n - 1`` draws of ``arm``."""
+def check_axes(axes) -> tuple[int, ...]:
+    """Indices of the style axes ``axes`` (names from :data:`AXES`, no repeats, at least one)."""
+    names = list(axes)
+    bad = [a for a in names if a not in AXES]
+    if bad or not names or len(set(names)) != len(names):
+        raise ValueError(f"axes = {names!r}; allowed: a non-empty list without repeats from {list(AXES)}")
+    return tuple(AXES.index(a) for a in names)
+
+
+def draw_styles(rng: np.random.Generator, arm: str, n: int, corner_prob: float = 0.2,
+                axes: Sequence[str] = AXES) -> list[tuple[np.ndarray, int]]:
+    """``n`` (style, arm code) pairs for one scene: neutral first, then ``n - 1`` draws of ``arm``
+    (arm ``single_axis``: the axis uniform over ``axes``)."""
     if arm not in ARM_CHOICES:
         raise ValueError(f"arm = {arm!r}; allowed: {list(ARM_CHOICES)}")
+    axis_ids = check_axes(axes)
     out = [(np.zeros(4), ARMS["neutral"])]
     for _ in range(n - 1):
         s = np.zeros(4)
         if arm == "single_axis":
-            s[int(rng.integers(4))] = rng.uniform(-1.0, 1.0)
+            s[axis_ids[int(rng.integers(len(axis_ids)))]] = rng.uniform(-1.0, 1.0)
             out.append((s, ARMS["axis"]))
         elif rng.random() < corner_prob:
             out.append((rng.choice([-1.0, 1.0], size=4), ARMS["corner"]))
@@ -77,8 +97,16 @@ def ego_conditioning(scene):
 
 
 def generator_config(cfg: DictConfig) -> dict:
+    """The keys that define a data set.  ``source`` and ``axes`` appear only when they differ from the
+    defaults (``training``, all four axes), so directories made before they existed stay valid."""
     keys = ("arm", "scenes_per_shard", "first_scene", "styles_per_scene", "budget", "seed", "corner_prob")
-    return {"version": GENERATOR_VERSION, **{k: OmegaConf.to_container(cfg)[k] for k in keys}}
+    c = OmegaConf.to_container(cfg)
+    gen = {"version": GENERATOR_VERSION, **{k: c[k] for k in keys}}
+    if c.get("source", "training") != "training":
+        gen["source"] = c["source"]
+    if list(c.get("axes", AXES)) != list(AXES):
+        gen["axes"] = list(c["axes"])
+    return gen
 
 
 def check_generator(out_dir: Path, gen: dict) -> None:
@@ -106,6 +134,11 @@ def generate_shard(cfg: DictConfig) -> Path:
     if cfg.arm not in ARM_CHOICES:
         raise ValueError(f"arm = {cfg.arm!r}; allowed: {list(ARM_CHOICES)}")
     get_budget(cfg.budget)
+    suite = cfg.get("source", "training")
+    if suite not in SUITE_CHOICES:
+        raise ValueError(f"source = {suite!r}; allowed: {list(SUITE_CHOICES)}")
+    axes = list(cfg.get("axes", AXES))
+    check_axes(axes)
     if int(cfg.styles_per_scene) < 1 or int(cfg.scenes_per_shard) < 1 or int(cfg.shard) < 0:
         raise ValueError("styles_per_scene, scenes_per_shard must be >= 1 and shard >= 0")
     out_dir = Path(cfg.out_dir)
@@ -131,10 +164,10 @@ def generate_shard(cfg: DictConfig) -> Path:
         progress = tqdm(total=len(scene_ids), desc=f"shard {shard}", unit="scene", file=sys.stderr,
                         mininterval=2.0)
     for sid in scene_ids:
-        scene = get_scene("training", sid)
+        scene = get_scene(suite, sid)
         start, goal, obst, mask, occ, has_map = ego_conditioning(scene)
         rng = np.random.default_rng([int(cfg.seed), sid, 7])
-        styles = draw_styles(rng, cfg.arm, int(cfg.styles_per_scene), float(cfg.corner_prob))
+        styles = draw_styles(rng, cfg.arm, int(cfg.styles_per_scene), float(cfg.corner_prob), axes)
         results = expert.plan_styles(float(start[0]), float(start[1]), goal, obst[mask],
                                      occ if has_map else None, [s for s, _ in styles], rng_seed=sid)
         map_index = len(maps)

@@ -3,6 +3,7 @@
     python -m planners.sogudiff.train data_dir=data/demos/single_axis steps=200000
     python -m planners.sogudiff.train data_dir=... sogudiff_model=paper device=cuda batch_size=128
     python -m planners.sogudiff.train data_dir=data/demos/joint cfg_mode=joint      # the joint-label ablation
+    python -m planners.sogudiff.train 'data_dir=[data/demos/single_axis,data/demos/pass_encounters]'  # several folders
 
 * Objective: eq. (1), DDPM with K = 100 cosine steps, epsilon prediction (:mod:`.diffusion`).
 * Structured conditioning dropout: one categorical draw per sample over exactly the masks queried
@@ -131,7 +132,8 @@ class Trainer:
         self.cfg_mode = str(cfg.cfg_mode)
         self.probs = mask_probabilities(self.cfg_mode, OmegaConf.to_container(cfg.dropout[self.cfg_mode]))
         arms = ARMS_FOR_CFG_MODE[self.cfg_mode] if cfg.arms == "auto" else list(cfg.arms)
-        self.data = DemoDataset(cfg.data_dir, arms=arms)
+        data_dir = cfg.data_dir if isinstance(cfg.data_dir, str) else list(cfg.data_dir)
+        self.data = DemoDataset(data_dir, arms=arms)
         self.train_idx, self.val_idx = self.data.split(float(cfg.val_fraction), int(cfg.val_max), int(cfg.split_seed))
         if len(self.train_idx) < int(cfg.batch_size):
             raise ValueError(f"batch_size = {cfg.batch_size} exceeds the {len(self.train_idx)} training demonstrations "
