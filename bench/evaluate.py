@@ -159,13 +159,17 @@ def evaluate(cfg: DictConfig, output_dir, planner=None) -> pd.DataFrame:
     sim_cfg = sim_config(cfg.get("env"))
     run = cfg.run
     base_seed = int(run.seed)
-    hashed = OmegaConf.to_yaml(OmegaConf.create({"planner": cfg.planner, "env": cfg.get("env"),
-                                                 "seed": base_seed}), resolve=True)
-    chash = config_hash(hashed)
-    store = ResultStore(output_dir, chash, OmegaConf.to_yaml(cfg, resolve=True))
-    todo = [i for i in indices if not store.has(suite, i, base_seed)]
     if planner is None:
         planner = instantiate(cfg.planner, _convert_="all")
+    # a planner's state that its config does not name (e.g. the content of a weights file) joins the hash,
+    # so a rerun with new weights in the same directory is refused instead of skipping "done" episodes
+    fingerprint = getattr(planner, "fingerprint", None)
+    hashed_cfg = {"planner": cfg.planner, "env": cfg.get("env"), "seed": base_seed}
+    if fingerprint:
+        hashed_cfg["planner_fingerprint"] = str(fingerprint)
+    chash = config_hash(OmegaConf.to_yaml(OmegaConf.create(hashed_cfg), resolve=True))
+    store = ResultStore(output_dir, chash, OmegaConf.to_yaml(cfg, resolve=True))
+    todo = [i for i in indices if not store.has(suite, i, base_seed)]
     meta = getattr(planner, "metadata", None)
     name = getattr(meta, "name", None) or type(planner).__name__
     label = planner_label(cfg, name, style)

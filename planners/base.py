@@ -72,10 +72,15 @@ class Planner(abc.ABC):
     only valid for planners without per-episode state, so stateful planners that
     do not override it are run one episode at a time by the evaluator
     (``supports_batch = False``).
+
+    ``fingerprint`` (optional): a short string naming state that the planner's config
+    does not, such as the content hash of a weights file; the evaluator adds it to the
+    job's config hash, so results of different weights are never mixed in one store.
     """
 
     metadata = PlannerMetadata(name="planner")
     supports_batch = False
+    fingerprint: Optional[str] = None
 
     @abc.abstractmethod
     def reset(self, scene_info: SceneInfo) -> None:

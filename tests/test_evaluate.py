@@ -87,6 +87,29 @@ def test_rerun_with_other_config_is_refused(tmp_path):
         evaluate(job_cfg(stop=1, speed=0.5), tmp_path)
 
 
+class WeightedStraight(Planner):
+    """Drives straight; its ``fingerprint`` stands for weights that the config does not name."""
+
+    metadata = PlannerMetadata(name="weighted")
+
+    def __init__(self, weights="a"):
+        self.fingerprint = weights
+
+    def reset(self, scene_info):
+        pass
+
+    def act(self, obs):
+        return 0.5, 0.0
+
+
+def test_rerun_with_other_weights_is_refused(tmp_path):
+    cfg = job_cfg(target="tests.test_evaluate.WeightedStraight", stop=1)
+    evaluate(cfg, tmp_path, planner=WeightedStraight("a"))
+    evaluate(cfg, tmp_path, planner=WeightedStraight("a"))  # same weights: nothing to redo, accepted
+    with pytest.raises(ConfigMismatchError, match="refusing"):
+        evaluate(cfg, tmp_path, planner=WeightedStraight("b"))  # same config, other weights
+
+
 def test_planner_errors_are_rows_and_job_goes_on(tmp_path, capsys):
     df = evaluate(job_cfg(target="tests.test_evaluate.FaultyPlanner", stop=4, bad_index=1, nan_index=2), tmp_path)
     assert len(df) == 4

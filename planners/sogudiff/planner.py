@@ -49,6 +49,17 @@ class _EpisodeState:
     info: dict = field(default_factory=dict)
 
 
+def file_fingerprint(path: Path, length: int = 16) -> str:
+    """The first ``length`` hex digits of the SHA-256 of a file (the checkpoint's identity in result stores)."""
+    import hashlib
+
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()[:length]
+
+
 def _to_world(obs: Observation, xy_ego: np.ndarray) -> np.ndarray:
     c, s = math.cos(obs.heading), math.sin(obs.heading)
     return obs.position + np.asarray(xy_ego) @ np.array([[c, s], [-s, c]])
@@ -75,6 +86,7 @@ class SoGuDiffPlanner(Planner):
                 f"SoGuDiff checkpoint not found: {path}. Train one with `python -m planners.sogudiff.train` "
                 f"or pass planner.checkpoint=<path>.")
         self.checkpoint = path
+        self.fingerprint = file_fingerprint(path)
         self.use_projection = bool(use_projection)
         self.base_seed = int(seed)
         self._sampler_kwargs = dict(num_samples=int(num_samples), ddim_steps=int(ddim_steps), mode=guidance_mode,
