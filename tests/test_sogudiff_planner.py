@@ -57,3 +57,17 @@ def test_model_fault_gives_controlled_stop(planner, monkeypatch):
 def test_missing_checkpoint_is_a_clear_error(tmp_path):
     with pytest.raises(FileNotFoundError, match="checkpoint not found"):
         SoGuDiffPlanner(checkpoint=str(tmp_path / "none.pt"))
+
+
+def test_fingerprint_is_the_checkpoint_content_hash(planner, tmp_path):
+    import hashlib
+    import shutil
+
+    from planners.sogudiff.planner import DEFAULT_CHECKPOINT, file_fingerprint
+
+    assert planner.fingerprint == hashlib.sha256(DEFAULT_CHECKPOINT.read_bytes()).hexdigest()[:16]
+    copy = tmp_path / "copy.pt"
+    shutil.copy(DEFAULT_CHECKPOINT, copy)
+    assert file_fingerprint(copy) == planner.fingerprint  # content, not path
+    copy.write_bytes(copy.read_bytes() + b"\0")
+    assert file_fingerprint(copy) != planner.fingerprint
