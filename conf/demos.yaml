@@ -4,7 +4,7 @@ arm: single_axis          # single_axis (released model's labels) | joint (ablat
 source: training          # training (the paper's stream) | training_encounters (pass-axis supplement)
 axes: [prox, pass, yield, group]   # single_axis arm: the axis of each styled draw, uniform over these
 shard: 0
-scenes_per_shard: 250     # training-suite scenes [first_scene + shard*scenes_per_shard, ...)
+scenes_per_shard: 250     # source scenes [first_scene + shard*scenes_per_shard, ...)
 first_scene: 0
 styles_per_scene: 6       # neutral + 5 draws of the arm
 corner_prob: 0.2          # joint arm: probability of a (+-1)^4 corner style

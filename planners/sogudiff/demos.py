@@ -48,7 +48,7 @@ from omegaconf import DictConfig, OmegaConf
 GENERATOR_VERSION = 1
 ARMS = {"neutral": 0, "axis": 1, "joint": 2, "corner": 3}
 ARM_CHOICES = ("single_axis", "joint")
-SUITE_CHOICES = ("training", "training_encounters")
+SOURCE_CHOICES = ("training", "training_encounters")
 AXES = ("prox", "pass", "yield", "group")
 NUM_SLOTS = 10
 
@@ -134,9 +134,9 @@ def generate_shard(cfg: DictConfig) -> Path:
     if cfg.arm not in ARM_CHOICES:
         raise ValueError(f"arm = {cfg.arm!r}; allowed: {list(ARM_CHOICES)}")
     get_budget(cfg.budget)
-    suite = cfg.get("source", "training")
-    if suite not in SUITE_CHOICES:
-        raise ValueError(f"source = {suite!r}; allowed: {list(SUITE_CHOICES)}")
+    source = cfg.get("source", "training")
+    if source not in SOURCE_CHOICES:
+        raise ValueError(f"source = {source!r}; allowed: {list(SOURCE_CHOICES)}")
     axes = list(cfg.get("axes", AXES))
     check_axes(axes)
     if int(cfg.styles_per_scene) < 1 or int(cfg.scenes_per_shard) < 1 or int(cfg.shard) < 0:
@@ -164,7 +164,7 @@ def generate_shard(cfg: DictConfig) -> Path:
         progress = tqdm(total=len(scene_ids), desc=f"shard {shard}", unit="scene", file=sys.stderr,
                         mininterval=2.0)
     for sid in scene_ids:
-        scene = get_scene(suite, sid)
+        scene = get_scene(source, sid)
         start, goal, obst, mask, occ, has_map = ego_conditioning(scene)
         rng = np.random.default_rng([int(cfg.seed), sid, 7])
         styles = draw_styles(rng, cfg.arm, int(cfg.styles_per_scene), float(cfg.corner_prob), axes)
