@@ -43,8 +43,8 @@ import numpy as np
 
 from envs.scenarios import maps
 from envs.scenarios import training as T
-from envs.scenarios.common import check_index, pedestrians_from_states
-from envs.types import DEFAULT_RADIUS, Scene
+from envs.scenarios.common import check_index
+from envs.types import Scene
 
 SUITE = "training_encounters"
 SEED_OFFSET = 3_000_000
@@ -146,20 +146,5 @@ def generate(index: int) -> Scene:
         fallback = True
         draw["states"] = np.zeros((0, 4))
         draw["groups"] = np.zeros(0, dtype=np.int64)
-    peds = pedestrians_from_states(draw["states"], np.random.default_rng([seed, attempt, 1]))
-    grid = draw["grid"]
-    return Scene(
-        robot_start=np.zeros(3),
-        goal=draw["goal"],
-        ped_group_ids=draw["groups"],
-        robot_speed=draw["v0"],
-        robot_omega=draw["w0"],
-        robot_radius=DEFAULT_RADIUS,
-        occupancy=None if grid is None else maps.crop_map(grid),
-        category=draw["category"],
-        suite=SUITE,
-        index=index,
-        seed=seed,
-        meta={"map_type": draw["map_type"], "attempt": attempt, "fallback": fallback, "has_map": grid is not None},
-        **peds,
-    )
+    meta = {"map_type": draw["map_type"], "attempt": attempt, "fallback": fallback}
+    return T.scene_from_draw(draw, SUITE, index, seed, attempt, meta)

@@ -700,6 +700,15 @@ def generate(index: int, non_trivial_mix: bool = False) -> Scene:
         fallback = True
         draw["states"] = np.zeros((0, 4))
         draw["groups"] = np.zeros(0, dtype=np.int64)
+    meta = {"tier": draw["tier"], "map_type": draw["map_type"], "threat": draw["threat"],
+            "static_field": draw["frozen"], "attempt": attempt, "fallback": fallback,
+            "non_trivial": bool(draw["non_trivial"])}
+    return scene_from_draw(draw, SUITE, index, seed, attempt, meta)
+
+
+def scene_from_draw(draw: dict, suite: str, index: int, seed: int, attempt: int, meta: dict) -> Scene:
+    """The :class:`Scene` of an accepted draw (robot at the origin heading +x; pedestrian goals and
+    preferred speeds from ``[seed, attempt, 1]``); ``meta`` gains ``has_map``."""
     peds = pedestrians_from_states(draw["states"], np.random.default_rng([seed, attempt, 1]))
     grid = draw["grid"]
     return Scene(
@@ -711,12 +720,9 @@ def generate(index: int, non_trivial_mix: bool = False) -> Scene:
         robot_radius=DEFAULT_RADIUS,
         occupancy=None if grid is None else maps.crop_map(grid),
         category=draw["category"],
-        suite=SUITE,
+        suite=suite,
         index=index,
         seed=seed,
-        meta={"tier": draw["tier"], "map_type": draw["map_type"], "threat": draw["threat"],
-              "static_field": draw["frozen"], "attempt": attempt, "fallback": fallback,
-              "non_trivial": bool(draw["non_trivial"]),
-              "has_map": grid is not None},
+        meta={**meta, "has_map": grid is not None},
         **peds,
     )
