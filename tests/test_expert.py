@@ -146,3 +146,13 @@ def test_ped_mask_drops_padded_rows():
     np.testing.assert_array_equal(a.modes[0].controls, b.modes[0].controls)
     with pytest.raises(ValueError, match="ped_mask"):
         ex.plan(0.6, 0.0, [5.0, 0.0], padded, None, [0, 0, 0, 0], ped_mask=[True])
+
+
+def test_expert_side_check_flips_on_clean_head_on_scenes():
+    from planners.sogudiff.expert_side import side_flips
+
+    r = side_flips("geometric_100", 58, 64)  # six passing scenes of the subset
+    assert r["scenes"] >= 2 and r["flips"] >= r["scenes"] - 1
+    assert r["mean_side_plus"] > 0 > r["mean_side_minus"]
+    with pytest.raises(ValueError, match="unbounded"):
+        side_flips("training")
