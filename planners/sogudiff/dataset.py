@@ -179,7 +179,6 @@ class DemoDataset:
             raise ValueError("data_dir: an empty list; give a folder made by `python -m planners.sogudiff.demos` "
                              "or a list of them")
         self.data_dirs = [Path(d) for d in dirs]
-        self.data_dir = self.data_dirs[0]
         for d in self.data_dirs:
             if not d.is_dir():
                 raise ValueError(f"data_dir = {str(d)!r} is not a directory; point data_dir at a folder made by "
@@ -210,7 +209,6 @@ class DemoDataset:
                     parts[k].append(v)
                 maps.append(data["maps"])
                 map_offset += data["maps"].shape[0]
-        self.manifest = self.manifests[0]
         self.arrays = {k: np.concatenate(v) for k, v in parts.items()}
         self.maps = np.concatenate(maps) if maps else np.zeros((0, 50, 50), np.uint8)
         self.arms = tuple(arms) if arms is not None else tuple(ARMS)

@@ -45,11 +45,12 @@ from typing import Sequence
 import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
+from planners.base import STYLE_AXES as AXES
+
 GENERATOR_VERSION = 1
 ARMS = {"neutral": 0, "axis": 1, "joint": 2, "corner": 3}
 ARM_CHOICES = ("single_axis", "joint")
 SOURCE_CHOICES = ("training", "training_encounters")
-AXES = ("prox", "pass", "yield", "group")
 NUM_SLOTS = 10
 
 

@@ -132,8 +132,7 @@ class Trainer:
         self.cfg_mode = str(cfg.cfg_mode)
         self.probs = mask_probabilities(self.cfg_mode, OmegaConf.to_container(cfg.dropout[self.cfg_mode]))
         arms = ARMS_FOR_CFG_MODE[self.cfg_mode] if cfg.arms == "auto" else list(cfg.arms)
-        data_dir = cfg.data_dir if isinstance(cfg.data_dir, str) else list(cfg.data_dir)
-        self.data = DemoDataset(data_dir, arms=arms)
+        self.data = DemoDataset(cfg.data_dir, arms=arms)  # one folder or a list of them
         self.train_idx, self.val_idx = self.data.split(float(cfg.val_fraction), int(cfg.val_max), int(cfg.split_seed))
         if len(self.train_idx) < int(cfg.batch_size):
             raise ValueError(f"batch_size = {cfg.batch_size} exceeds the {len(self.train_idx)} training demonstrations "
