@@ -1,7 +1,7 @@
 # python -m planners.sogudiff.demos  (one job = one shard; sweep shard=... for the whole data set)
 out_dir: data/demos/single_axis
 arm: single_axis          # single_axis (released model's labels) | joint (ablation)
-source: training          # training (the paper's stream) | training_encounters (pass-axis supplement)
+source: training          # training (the paper's stream) | training_encounters | crossing_encounters | group_encounters (axis supplements)
 axes: [prox, pass, yield, group]   # single_axis arm: the axis of each styled draw, uniform over these
 shard: 0
 scenes_per_shard: 250     # source scenes [first_scene + shard*scenes_per_shard, ...)

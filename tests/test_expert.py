@@ -156,3 +156,16 @@ def test_expert_side_check_flips_on_clean_head_on_scenes():
     assert r["mean_side_plus"] > 0 > r["mean_side_minus"]
     with pytest.raises(ValueError, match="unbounded"):
         side_flips("training")
+
+
+def test_expert_axes_check_measures_the_group_label():
+    from planners.sogudiff.expert_axes import axis_response, summary
+
+    r = axis_response("group", "group_encounters", 0, 8)  # every scene of this stream is a group scene
+    assert len(r["indices"]) >= 6 and r["values"].shape == (len(r["indices"]), 3)
+    assert r["values"][:, 2].mean() > r["values"][:, 0].mean()  # group +1 keeps a wider gap than -1
+    assert "group_gap" in summary(r)
+    with pytest.raises(ValueError, match="allowed"):
+        axis_response("pass", "geometric_100")
+    with pytest.raises(ValueError, match="no categories"):
+        axis_response("yield", "random_crowd")

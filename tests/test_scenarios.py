@@ -23,8 +23,8 @@ def _signature(scene: Scene) -> bytes:
 # registry / API
 # --------------------------------------------------------------------------------------
 def test_list_and_sizes():
-    assert list_suites() == ["circle_crossing", "geometric", "geometric_100", "geometric_fig4", "random_crowd",
-                             "training", "training_encounters"]
+    assert list_suites() == ["circle_crossing", "crossing_encounters", "geometric", "geometric_100", "geometric_fig4",
+                             "group_encounters", "random_crowd", "training", "training_encounters"]
     assert suite_size("random_crowd") == 500
     assert suite_size("geometric_fig4") == 4
     assert suite_size("geometric") == 500
@@ -32,6 +32,7 @@ def test_list_and_sizes():
     assert suite_size("circle_crossing") == 500
     assert suite_size("training") is None
     assert suite_size("training_encounters") is None
+    assert suite_size("crossing_encounters") is None and suite_size("group_encounters") is None
 
 
 def test_figure_scenes_are_the_named_geometric_scenes():
@@ -508,3 +509,67 @@ def test_encounter_scenes_put_an_open_encounter_on_the_goal_line():
         occupied = np.zeros((50, 50), bool) if s.occupancy is None else s.occupancy.grid.copy()
         maps.draw_discs(occupied, s.ped_positions, 0.5, 0.2, (-5.0, -5.0))
         assert maps.goal_reachable(occupied, s.goal), s.index
+
+
+# --------------------------------------------------------------------------------------
+# crossing_encounters / group_encounters (yield- and group-axis supplements)
+# --------------------------------------------------------------------------------------
+def _goal_frame(s):
+    d = s.goal / np.linalg.norm(s.goal)
+    return s.ped_positions @ d, s.ped_positions @ np.array([-d[1], d[0]]), d
+
+
+def _check_style_encounter_common(s, SE, suite):
+    offset, kind = SE.SUITES[suite]
+    assert s.suite == suite and s.seed == offset + s.index and s.category == kind
+    assert not s.meta["fallback"] and s.num_pedestrians >= 1
+    assert SE.GOAL_DISTANCE[0] - 1e-9 <= np.linalg.norm(s.goal) <= SE.GOAL_DISTANCE[1] + 1e-9
+    assert abs(np.arctan2(s.goal[1], s.goal[0])) <= SE.GOAL_BEARING + 1e-9
+    assert abs(s.robot_omega) <= SE.W0_MAX and 0.0 <= s.robot_speed <= 1.0
+    assert np.linalg.norm(s.ped_positions, axis=1).min() >= 0.8
+    occupied = np.zeros((50, 50), bool) if s.occupancy is None else s.occupancy.grid.copy()
+    maps.draw_discs(occupied, s.ped_positions, 0.5, 0.2, (-5.0, -5.0))
+    assert maps.goal_reachable(occupied, s.goal), s.index
+
+
+def test_crossing_encounters_put_a_crosser_across_the_goal_line():
+    from envs.scenarios import style_encounters as SE
+
+    scenes = [get_scene("crossing_encounters", i) for i in range(80)]
+    assert get_scene("crossing_encounters", 11).same_as(scenes[11])
+    for s in scenes:
+        _check_style_encounter_common(s, SE, "crossing_encounters")
+        along, lateral, d = _goal_frame(s)
+        v_across = s.ped_velocities @ np.array([-d[1], d[0]])
+        # someone ahead walks toward the goal line, across it
+        toward = (np.sign(lateral) * v_across < -0.3) & (along > 1.5) & (along < 7.5)
+        assert toward.any(), s.index
+        assert (s.ped_group_ids == -1).all()
+
+
+def test_group_encounters_put_one_group_on_the_robots_way():
+    from envs.scenarios import style_encounters as SE
+
+    scenes = [get_scene("group_encounters", i) for i in range(80)]
+    assert get_scene("group_encounters", 5).same_as(scenes[5])
+    sizes, standing = [], []
+    for s in scenes:
+        _check_style_encounter_common(s, SE, "group_encounters")
+        members = s.ped_group_ids == 0
+        assert members.sum() >= 2 and set(s.ped_group_ids[~members]) <= {-1}, s.index
+        along, lateral, _ = _goal_frame(s)
+        assert np.all((along[members] > 1.5) & (along[members] < 5.0)), s.index
+        assert np.abs(lateral[members]).min() < 2.5, s.index  # a member near the goal line
+        v = s.ped_velocities[members]
+        assert np.allclose(v, v[0]), s.index  # the members walk (or stand) together
+        sizes.append(int(members.sum()))
+        standing.append(bool(np.linalg.norm(v[0]) < 1e-9))
+    assert set(sizes) >= {2, 3} and 0.15 < np.mean(standing) < 0.55
+
+
+def test_style_encounter_suites_are_distinct_streams():
+    a, b = get_scene("crossing_encounters", 0), get_scene("group_encounters", 0)
+    assert a.seed != b.seed and not np.allclose(a.goal, b.goal)
+    with pytest.raises(ValueError, match="known"):
+        from envs.scenarios import style_encounters as SE
+        SE.generate("training", 0)

@@ -14,6 +14,10 @@ name                      size     module
 ``training``              None     :mod:`envs.scenarios.training` (unbounded stream)
 ``training_encounters``   None     :mod:`envs.scenarios.encounters` (unbounded; head-on and
                                    overtaking encounters for the pass axis's demonstrations)
+``crossing_encounters``   None     :mod:`envs.scenarios.style_encounters` (unbounded; crossers
+                                   on the robot's way, for the yield axis's demonstrations)
+``group_encounters``      None     :mod:`envs.scenarios.style_encounters` (unbounded; a group
+                                   on the robot's way, for the group axis's demonstrations)
 ``yaml:<path>``           file     :mod:`envs.scenarios.yaml_suite` (a user's own scenes)
 ========================  =======  ======================================================
 """
@@ -22,7 +26,7 @@ from __future__ import annotations
 
 from typing import Callable, Iterator, Optional
 
-from envs.scenarios import circle_crossing, encounters, geometric, random_crowd, training
+from envs.scenarios import circle_crossing, encounters, geometric, random_crowd, style_encounters, training
 from envs.scenarios.common import check_index
 from envs.scenarios.yaml_suite import dump_yaml_suite, load_yaml_scene, load_yaml_suite, yaml_suite_size
 from envs.types import Scene
@@ -51,6 +55,8 @@ _SUITES: dict[str, tuple[Optional[int], Callable[[int], Scene]]] = {
     "random_crowd": (random_crowd.SIZE, random_crowd.generate),
     "training": (None, training.generate),
     "training_encounters": (None, encounters.generate),
+    "crossing_encounters": (None, style_encounters.generate_crossing),
+    "group_encounters": (None, style_encounters.generate_group),
 }
 
 

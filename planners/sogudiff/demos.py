@@ -8,13 +8,18 @@ locally (joblib) or on a cluster (submitit)::
     python -m planners.sogudiff.demos_card data/demos/single_axis                    # manifest + data-set card
     python -m planners.sogudiff.demos -m shard='range(0,32)' source=training_encounters axes=[pass] \
         out_dir=data/demos/pass_encounters hydra/launcher=joblib                      # the pass-axis supplement
+    python -m planners.sogudiff.demos -m shard='range(0,16)' source=crossing_encounters axes=[yield] \
+        out_dir=data/demos/yield_encounters hydra/launcher=joblib                     # the yield-axis supplement
 
 Per scene (paper Sec. IV-D, sogudiff-facts 3.6): the neutral style plus
 ``styles_per_scene - 1`` further styles.  Arm ``single_axis``: one axis drawn
 uniformly from ``axes`` (default all four), its value U(-1, 1), the others 0 (the
 released model's labels).  Scenes come from the ``training`` stream, or from
 ``source=training_encounters`` (:mod:`envs.scenarios.encounters`, head-on and
-overtaking encounters whose passing side is open) for the pass-axis supplement.  Arm
+overtaking encounters whose passing side is open) for the pass-axis supplement, or
+``source=crossing_encounters`` / ``group_encounters``
+(:mod:`envs.scenarios.style_encounters`: crossers or a group on the robot's way) for
+the yield- and group-axis supplements.  Arm
 ``joint``: all four axes U(-1, 1), or a random corner (+-1)^4 with probability
 ``corner_prob``.  The :class:`~planners.sogudiff.expert.SamplingExpert` returns
 several distinct low-cost modes per (scene, style); each mode is one
@@ -50,7 +55,7 @@ from planners.base import STYLE_AXES as AXES
 GENERATOR_VERSION = 1
 ARMS = {"neutral": 0, "axis": 1, "joint": 2, "corner": 3}
 ARM_CHOICES = ("single_axis", "joint")
-SOURCE_CHOICES = ("training", "training_encounters")
+SOURCE_CHOICES = ("training", "training_encounters", "crossing_encounters", "group_encounters")
 NUM_SLOTS = 10
 
 
