@@ -57,6 +57,18 @@ def test_model_fault_gives_controlled_stop(planner, monkeypatch):
 def test_missing_checkpoint_is_a_clear_error(tmp_path):
     with pytest.raises(FileNotFoundError, match="checkpoint not found"):
         SoGuDiffPlanner(checkpoint=str(tmp_path / "none.pt"))
+    with pytest.raises(FileNotFoundError, match="Shipped checkpoints.*'default'"):
+        SoGuDiffPlanner(checkpoint="no_such_name")
+
+
+def test_shipped_checkpoints_resolve_by_name():
+    from planners.sogudiff.planner import DEFAULT_CHECKPOINT, resolve_checkpoint, shipped_checkpoints
+
+    names = shipped_checkpoints()
+    assert {"default", "pass", "joint"} <= set(names)
+    assert resolve_checkpoint(None) == DEFAULT_CHECKPOINT == resolve_checkpoint("default")
+    assert resolve_checkpoint("pass").name == "sogudiff_pass.pt"
+    assert resolve_checkpoint(str(DEFAULT_CHECKPOINT)) == DEFAULT_CHECKPOINT  # a path stays a path
 
 
 def test_fingerprint_is_the_checkpoint_content_hash(planner, tmp_path):

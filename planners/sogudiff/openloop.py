@@ -1,6 +1,6 @@
 """Open-loop style check of a checkpoint: guided samples on ``geometric`` scenes, no projection.
 
-    python -m planners.sogudiff.openloop [--checkpoint PATH] [--scenes 100] [--samples 5] [--steps 20]
+    python -m planners.sogudiff.openloop [--checkpoint NAME|PATH] [--scenes 100] [--samples 5] [--steps 20]
 
 For every scene of ``geometric_100`` (robot-centric conditioning at t = 0, as the
 planner builds it) it draws N guided candidates per style and measures, in the
@@ -95,10 +95,10 @@ def scene_measures(traj: np.ndarray, obst: np.ndarray, mask: np.ndarray, categor
 
 def run(checkpoint=None, n_scenes: int = 100, num_samples: int = 5, ddim_steps: int = 20, seed: int = 0) -> dict:
     from envs.scenarios import get_scene
-    from planners.sogudiff.planner import DEFAULT_CHECKPOINT
+    from planners.sogudiff.planner import resolve_checkpoint
     from planners.sogudiff.runtime import GuidedSampler
 
-    path = str(checkpoint or DEFAULT_CHECKPOINT)
+    path = str(resolve_checkpoint(checkpoint))
     sampler = GuidedSampler(path, num_samples=num_samples, ddim_steps=ddim_steps)
     scenes = [get_scene("geometric_100", i) for i in range(n_scenes)]
     cond = conditioning(scenes)

@@ -36,7 +36,8 @@ import numpy as np
 from envs.types import Observation
 from planners.base import Planner, PlannerMetadata, SceneInfo, validate_style
 
-DEFAULT_CHECKPOINT = Path(__file__).resolve().parent / "checkpoints" / "sogudiff_default.pt"
+CHECKPOINT_DIR = Path(__file__).resolve().parent / "checkpoints"
+DEFAULT_CHECKPOINT = CHECKPOINT_DIR / "sogudiff_default.pt"
 GUIDANCE_MODES = ("per_axis", "joint")
 
 
@@ -60,6 +61,29 @@ def file_fingerprint(path: Path, length: int = 16) -> str:
     return h.hexdigest()[:length]
 
 
+def shipped_checkpoints() -> list[str]:
+    """Names of the shipped checkpoints (``checkpoints/sogudiff_<name>.pt``)."""
+    return sorted(p.stem[len("sogudiff_"):] for p in CHECKPOINT_DIR.glob("sogudiff_*.pt"))
+
+
+def resolve_checkpoint(checkpoint: Optional[str]) -> Path:
+    """The checkpoint file of ``checkpoint``: ``None`` -> the default; a shipped name (``pass``, ``joint``,
+    ...: no slash, no ``.pt``) -> ``checkpoints/sogudiff_<name>.pt``; anything else -> a path.  A missing
+    file raises FileNotFoundError naming the shipped ones."""
+    if not checkpoint:
+        path = DEFAULT_CHECKPOINT
+    else:
+        text = str(checkpoint)
+        named = "/" not in text and "\\" not in text and not text.endswith(".pt")
+        path = CHECKPOINT_DIR / f"sogudiff_{text}.pt" if named else Path(text)
+    if not path.exists():
+        raise FileNotFoundError(
+            f"SoGuDiff checkpoint not found: {path}. Shipped checkpoints (planner.checkpoint=<name>): "
+            f"{shipped_checkpoints()}; or train one with `python -m planners.sogudiff.train` and pass "
+            f"planner.checkpoint=<path>.")
+    return path
+
+
 def _to_world(obs: Observation, xy_ego: np.ndarray) -> np.ndarray:
     c, s = math.cos(obs.heading), math.sin(obs.heading)
     return obs.position + np.asarray(xy_ego) @ np.array([[c, s], [-s, c]])
@@ -80,11 +104,7 @@ class SoGuDiffPlanner(Planner):
 
         self.style = validate_style(style, name="style")
         self._check_guidance(style_weight, scene_weight, guidance_mode, num_samples, ddim_steps)
-        path = Path(checkpoint) if checkpoint else DEFAULT_CHECKPOINT
-        if not path.exists():
-            raise FileNotFoundError(
-                f"SoGuDiff checkpoint not found: {path}. Train one with `python -m planners.sogudiff.train` "
-                f"or pass planner.checkpoint=<path>.")
+        path = resolve_checkpoint(checkpoint)
         self.checkpoint = path
         self.fingerprint = file_fingerprint(path)
         self.use_projection = bool(use_projection)
