@@ -80,3 +80,25 @@ def test_encounter_source_and_axes_are_pinned_only_when_not_default(tmp_path):
         generate_shard(demo_cfg(tmp_path / "enc", shard=1, scenes_per_shard=2))
     with pytest.raises(ValueError, match="source"):
         generate_shard(demo_cfg(tmp_path / "x", source="geometric"))
+
+
+def test_generator_file_written_by_racing_jobs(tmp_path, monkeypatch):
+    """Two shard jobs that both find no generator.json (a joblib sweep starting) both succeed; a job of
+    another config that loses the race is refused."""
+    import json
+    import os
+
+    from planners.sogudiff.demos import check_generator
+
+    gen = {"arm": "single_axis", "seed": 0}
+    real_exists = type(tmp_path).exists
+    monkeypatch.setattr(type(tmp_path), "exists", lambda self: False if self.name == "generator.json"
+                        else real_exists(self))  # every job sees no file yet
+    check_generator(tmp_path, gen)
+    monkeypatch.setattr(os, "getpid", lambda: 424242)  # the second job has its own temporary file
+    check_generator(tmp_path, gen)
+    assert json.loads((tmp_path / "generator.json").read_text()) == gen
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["generator.json"]
+    monkeypatch.undo()
+    with pytest.raises(ValueError, match="different generator config"):
+        check_generator(tmp_path, {**gen, "seed": 1})

@@ -116,20 +116,22 @@ def generator_config(cfg: DictConfig) -> dict:
 
 
 def check_generator(out_dir: Path, gen: dict) -> None:
-    """Write ``generator.json`` on first use; refuse a directory made by a different config."""
+    """Write ``generator.json`` on first use; refuse a directory made by a different config.
+
+    Safe when several shard jobs of one sweep start at once: each writes its own temporary file, and
+    every job compares its config with the file that won."""
     path = out_dir / "generator.json"
-    if path.exists():
-        old = json.loads(path.read_text())
-        if old != gen:
-            diff = sorted(k for k in set(old) | set(gen) if old.get(k) != gen.get(k))
-            raise ValueError(f"{out_dir} holds demonstrations from a different generator config (differs in {diff}: "
-                             f"{ {k: old.get(k) for k in diff} } vs { {k: gen.get(k) for k in diff} }); use another "
-                             f"out_dir")
-    else:
+    if not path.exists():
         out_dir.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_suffix(".tmp")
+        tmp = out_dir / f".generator.{os.getpid()}.tmp"
         tmp.write_text(json.dumps(gen, indent=1, sort_keys=True))
         os.replace(tmp, path)
+    old = json.loads(path.read_text())
+    if old != gen:
+        diff = sorted(k for k in set(old) | set(gen) if old.get(k) != gen.get(k))
+        raise ValueError(f"{out_dir} holds demonstrations from a different generator config (differs in {diff}: "
+                         f"{ {k: old.get(k) for k in diff} } vs { {k: gen.get(k) for k in diff} }); use another "
+                         f"out_dir")
 
 
 def generate_shard(cfg: DictConfig) -> Path:
