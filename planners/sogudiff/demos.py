@@ -8,7 +8,7 @@ locally (joblib) or on a cluster (submitit)::
     python -m planners.sogudiff.demos_card data/demos/single_axis                    # manifest + data-set card
     python -m planners.sogudiff.demos -m shard='range(0,32)' source=training_encounters axes=[pass] \
         out_dir=data/demos/pass_encounters hydra/launcher=joblib                      # the pass-axis supplement
-    python -m planners.sogudiff.demos -m shard='range(0,16)' source=crossing_encounters axes=[yield] \
+    python -m planners.sogudiff.demos -m shard='range(0,12)' source=crossing_encounters axes=[yield] \
         out_dir=data/demos/yield_encounters hydra/launcher=joblib                     # the yield-axis supplement
 
 Per scene (paper Sec. IV-D, sogudiff-facts 3.6): the neutral style plus
