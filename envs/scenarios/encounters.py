@@ -108,29 +108,44 @@ def _overtake(pl: "T._Placement") -> int:
     return placed
 
 
-def _attempt(rng: np.random.Generator) -> dict:
-    dist = rng.uniform(*GOAL_DISTANCE)
-    bearing = rng.uniform(-GOAL_BEARING, GOAL_BEARING)
+def ahead_start(rng: np.random.Generator, goal_distance=GOAL_DISTANCE, goal_bearing=GOAL_BEARING,
+                map_presence=MAP_PRESENCE, w0_std=W0_STD, w0_max=W0_MAX) -> dict:
+    """Steps 1-3 of an encounter draw: a goal ahead, an optional procedural map, the robot's (v0, w0),
+    and the empty :class:`training._Placement` (key ``pl``)."""
+    dist = rng.uniform(*goal_distance)
+    bearing = rng.uniform(-goal_bearing, goal_bearing)
     goal = np.clip(np.array([dist * math.cos(bearing), dist * math.sin(bearing)]), -T.POSITION_BOUND,
                    T.POSITION_BOUND)
-    grid, map_type = maps.sample_procedural_map(goal, rng) if rng.random() < MAP_PRESENCE else (None, "none")
+    grid, map_type = maps.sample_procedural_map(goal, rng) if rng.random() < map_presence else (None, "none")
     v0 = T._initial_speed(rng)
-    w0 = float(np.clip(rng.normal(0.0, W0_STD), -W0_MAX, W0_MAX))
-    pl = T._Placement(rng, grid, goal)
-    category = "head_on" if rng.random() < HEAD_ON_PROB else "overtake"
-    encounter = (_head_on if category == "head_on" else _overtake)(pl)
-    for _ in range(int(rng.integers(FILLERS[0], FILLERS[1] + 1))):
+    w0 = float(np.clip(rng.normal(0.0, w0_std), -w0_max, w0_max))
+    return dict(goal=goal, grid=grid, map_type=map_type, v0=float(v0), w0=w0, pl=T._Placement(rng, grid, goal))
+
+
+def finish_draw(pl: "T._Placement", fillers: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+    """Steps 5-6 of an encounter draw: filler pedestrians, the ``training`` sanitising and the
+    10-pedestrian cap; returns (states [N, 4], group ids [N])."""
+    rng = pl.rng
+    for _ in range(int(rng.integers(fillers[0], fillers[1] + 1))):
         spot = pl.random_spot()
         if spot is not None:
             pl.add(pl.make_pedestrian(*spot, toward_robot_prob=0.0, static=False))
     T._sanitise(pl)
     states = np.array(pl.peds, dtype=np.float64).reshape(-1, 4)
-    groups = np.full(len(states), -1, dtype=np.int64)
+    groups = np.array(pl.groups, dtype=np.int64).reshape(-1)
     if len(states) > T.MAX_PEDESTRIANS:
         order = np.argsort(np.hypot(states[:, 0], states[:, 1]), kind="stable")[:T.MAX_PEDESTRIANS]
         states, groups = states[order], groups[order]
-    return dict(category=category, goal=goal, grid=grid, map_type=map_type, v0=float(v0), w0=w0, states=states,
-                groups=groups, encounter=encounter)
+    return states, T._clean_groups(groups)
+
+
+def _attempt(rng: np.random.Generator) -> dict:
+    start = ahead_start(rng)
+    pl = start.pop("pl")
+    category = "head_on" if rng.random() < HEAD_ON_PROB else "overtake"
+    encounter = (_head_on if category == "head_on" else _overtake)(pl)
+    states, groups = finish_draw(pl, FILLERS)
+    return dict(category=category, states=states, groups=groups, encounter=encounter, **start)
 
 
 def generate(index: int) -> Scene:

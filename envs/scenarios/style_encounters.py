@@ -51,7 +51,7 @@ import math
 
 import numpy as np
 
-from envs.scenarios import maps
+from envs.scenarios import encounters as E
 from envs.scenarios import training as T
 from envs.scenarios.common import check_index
 from envs.types import Scene
@@ -143,30 +143,13 @@ _ENCOUNTERS = {"crossing": _crossing, "group": _group}
 
 
 def _attempt(rng: np.random.Generator, kind: str) -> dict:
-    dist = rng.uniform(*GOAL_DISTANCE)
-    bearing = rng.uniform(-GOAL_BEARING, GOAL_BEARING)
-    goal = np.clip(np.array([dist * math.cos(bearing), dist * math.sin(bearing)]), -T.POSITION_BOUND,
-                   T.POSITION_BOUND)
-    grid, map_type = maps.sample_procedural_map(goal, rng) if rng.random() < MAP_PRESENCE else (None, "none")
-    v0 = T._initial_speed(rng)
-    w0 = float(np.clip(rng.normal(0.0, W0_STD), -W0_MAX, W0_MAX))
-    pl = T._Placement(rng, grid, goal)
+    start = E.ahead_start(rng, GOAL_DISTANCE, GOAL_BEARING, MAP_PRESENCE, W0_STD, W0_MAX)
+    pl = start.pop("pl")
     placed = _ENCOUNTERS[kind](pl)
-    for _ in range(int(rng.integers(FILLERS[0], FILLERS[1] + 1))):
-        spot = pl.random_spot()
-        if spot is not None:
-            pl.add(pl.make_pedestrian(*spot, toward_robot_prob=0.0, static=False))
-    T._sanitise(pl)
-    states = np.array(pl.peds, dtype=np.float64).reshape(-1, 4)
-    groups = np.array(pl.groups, dtype=np.int64).reshape(-1)
-    if len(states) > T.MAX_PEDESTRIANS:
-        order = np.argsort(np.hypot(states[:, 0], states[:, 1]), kind="stable")[:T.MAX_PEDESTRIANS]
-        states, groups = states[order], groups[order]
-    groups = T._clean_groups(groups)
+    states, groups = E.finish_draw(pl, FILLERS)
     if kind == "group" and not (groups >= 0).any():
         placed = False  # sanitising or the cap broke the group up
-    return dict(category=kind, goal=goal, grid=grid, map_type=map_type, v0=float(v0), w0=w0, states=states,
-                groups=groups, encounter=placed)
+    return dict(category=kind, states=states, groups=groups, encounter=placed, **start)
 
 
 def generate(suite: str, index: int) -> Scene:
