@@ -148,13 +148,13 @@ def _attempt(rng: np.random.Generator) -> dict:
     return dict(category=category, states=states, groups=groups, encounter=encounter, **start)
 
 
-def generate(index: int) -> Scene:
-    """Scene ``index`` (>= 0) of the encounter stream."""
-    index = check_index(SUITE, index, None)
-    seed = SEED_OFFSET + index
+def encounter_scene(suite: str, index: int, seed: int, attempt_fn) -> Scene:
+    """The scene of an encounter stream: ``attempt_fn(rng)`` redrawn with ``[seed, attempt]`` until its
+    encounter is placed and the goal is reachable (at most 20 attempts, then the last one without
+    pedestrians, meta ``fallback=True``)."""
     draw, attempt, fallback = None, 0, False
     for attempt in range(T.MAX_SCENE_ATTEMPTS):
-        draw = _attempt(np.random.default_rng([seed, attempt]))
+        draw = attempt_fn(np.random.default_rng([seed, attempt]))
         if draw["encounter"] and T._reachable(draw):
             break
     else:
@@ -162,4 +162,10 @@ def generate(index: int) -> Scene:
         draw["states"] = np.zeros((0, 4))
         draw["groups"] = np.zeros(0, dtype=np.int64)
     meta = {"map_type": draw["map_type"], "attempt": attempt, "fallback": fallback}
-    return T.scene_from_draw(draw, SUITE, index, seed, attempt, meta)
+    return T.scene_from_draw(draw, suite, index, seed, attempt, meta)
+
+
+def generate(index: int) -> Scene:
+    """Scene ``index`` (>= 0) of the encounter stream."""
+    index = check_index(SUITE, index, None)
+    return encounter_scene(SUITE, index, SEED_OFFSET + index, _attempt)

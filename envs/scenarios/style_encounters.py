@@ -158,18 +158,7 @@ def generate(suite: str, index: int) -> Scene:
         raise ValueError(f"unknown style-encounter suite {suite!r}; known: {sorted(SUITES)}")
     index = check_index(suite, index, None)
     offset, kind = SUITES[suite]
-    seed = offset + index
-    draw, attempt, fallback = None, 0, False
-    for attempt in range(T.MAX_SCENE_ATTEMPTS):
-        draw = _attempt(np.random.default_rng([seed, attempt]), kind)
-        if draw["encounter"] and T._reachable(draw):
-            break
-    else:
-        fallback = True
-        draw["states"] = np.zeros((0, 4))
-        draw["groups"] = np.zeros(0, dtype=np.int64)
-    meta = {"map_type": draw["map_type"], "attempt": attempt, "fallback": fallback}
-    return T.scene_from_draw(draw, suite, index, seed, attempt, meta)
+    return E.encounter_scene(suite, index, offset + index, lambda rng: _attempt(rng, kind))
 
 
 def generate_crossing(index: int) -> Scene:
