@@ -83,3 +83,40 @@ def test_fingerprint_is_the_checkpoint_content_hash(planner, tmp_path):
     assert file_fingerprint(copy) == planner.fingerprint  # content, not path
     copy.write_bytes(copy.read_bytes() + b"\0")
     assert file_fingerprint(copy) != planner.fingerprint
+
+
+@pytest.mark.parametrize("retries, expect_stop, expect_solves", [(0, True, 1), (2, False, 3), (9, False, 3)])
+def test_rejected_projection_retries_other_candidates(planner, monkeypatch, retries, expect_stop, expect_solves):
+    """retry_candidates = k projects up to k further candidates (selector order) before a controlled stop."""
+    import dataclasses
+
+    from bench.runner import scene_info
+    from envs.simulator import CrowdSim, SimConfig
+
+    scene = get_scene("geometric_100", 50)
+    sim = CrowdSim(scene, SimConfig())
+    planner.reset(scene_info(scene, SimConfig(), 0, "retry"))
+    real_solve = planner.projection.solve
+    refs = []
+
+    def solve(ref, *args, **kwargs):  # the first two projections are rejected, the third accepted
+        refs.append(np.array(ref))
+        res = real_solve(ref, *args, **kwargs)
+        return dataclasses.replace(res, accepted=len(refs) > 2, reason="ok" if len(refs) > 2 else "test")
+
+    monkeypatch.setattr(planner.projection, "solve", solve)
+    monkeypatch.setattr(planner, "retry_candidates", retries)
+    obs = sim.observation()
+    v, w = planner.act(obs)
+    info = planner.step_info()
+    assert len(refs) == expect_solves and info["projection_retries"] == expect_solves - 1
+    assert info["stopped"] == float(expect_stop) and info["projection_rejected"] == float(expect_stop)
+    if expect_stop:
+        assert v == pytest.approx(max(0.0, obs.robot[3] - 0.375))
+    else:  # three different candidates (num_samples = 3) were projected
+        assert len({r.tobytes() for r in refs}) == 3 and math.isfinite(v) and math.isfinite(w)
+
+
+def test_retry_candidates_is_validated():
+    with pytest.raises(ValueError, match="retry_candidates"):
+        SoGuDiffPlanner(retry_candidates=-1)

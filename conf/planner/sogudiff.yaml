@@ -12,3 +12,4 @@ use_projection: true        # false: the "no projection" ablation
 threads: 2
 backend: fused              # fused (default CPU runtime) | onnx | torch
 seed: 0
+retry_candidates: 0        # after a rejected projection, project up to this many other candidates before a controlled stop (0: the paper)

@@ -13,7 +13,9 @@ One control step (paper Sec. IV-B/IV-C, sogudiff-facts 5-6), per episode:
    (:class:`planners.sogudiff.projection.FeasibilityProjection`); if it is
    rejected, or anything upstream fails (NaN in the model output, empty candidate
    set, a solver exception), a controlled stop for that step, counted in the
-   episode log - never an exception out of ``act``;
+   episode log - never an exception out of ``act``.  With ``retry_candidates = k``
+   (0 by default, the paper's rule) up to k further candidates, in the selector's
+   order, are projected before stopping;
 5. the (v, omega) of the projected state at t = 0.25 s within the robot's limits.
 
 ``act_batch`` samples the candidates of all episodes in one model call.  The
@@ -98,12 +100,17 @@ class SoGuDiffPlanner(Planner):
     def __init__(self, checkpoint: Optional[str] = None, style=(0.0, 0.0, 0.0, 0.0), style_weight=5.0,
                  scene_weight: float = 1.0, guidance_mode: str = "per_axis", normalize_weights: bool = True,
                  num_samples: int = 5, ddim_steps: int = 20, use_projection: bool = True, threads: int = 2,
-                 backend: str = "fused", seed: int = 0, projection: Optional[dict] = None):
+                 backend: str = "fused", seed: int = 0, projection: Optional[dict] = None,
+                 retry_candidates: int = 0):
         from planners.sogudiff.projection import FeasibilityProjection, ProjectionConfig
         from planners.sogudiff.runtime import GuidedSampler
 
         self.style = validate_style(style, name="style")
         self._check_guidance(style_weight, scene_weight, guidance_mode, num_samples, ddim_steps)
+        if int(retry_candidates) < 0 or int(retry_candidates) != retry_candidates:
+            raise ValueError(f"retry_candidates = {retry_candidates!r}; allowed: an integer >= 0 (0 = the paper's "
+                             f"controlled stop at the first rejected projection)")
+        self.retry_candidates = int(retry_candidates)
         path = resolve_checkpoint(checkpoint)
         self.checkpoint = path
         self.fingerprint = file_fingerprint(path)
@@ -196,7 +203,7 @@ class SoGuDiffPlanner(Planner):
         for b, (obs, st) in enumerate(zip(observations, states)):
             v_prev, w_prev = float(obs.robot[3]), float(obs.robot[4])
             info = {"sample_ms": 1e3 * t_sample, "select_ms": 0.0, "project_ms": 0.0, "stopped": 0.0,
-                    "projection_rejected": 0.0, "model_fault": 0.0}
+                    "projection_rejected": 0.0, "projection_retries": 0.0, "model_fault": 0.0}
             action = None
             try:
                 if candidates is None:
@@ -210,13 +217,18 @@ class SoGuDiffPlanner(Planner):
                 peds = obs.ego_pedestrians()[obs.pedestrian_mask]
                 cells = nearest_static_cells(obs.local_map) if obs.has_map else np.zeros((0, 2))
                 t1 = time.perf_counter()
-                idx, _, _ = select(cand, obs.ego_goal(), peds, cells)
+                idx, reward, safe = select(cand, obs.ego_goal(), peds, cells)
                 info["select_ms"] = 1e3 * (time.perf_counter() - t1)
                 ref = cand[idx]
                 st.candidates_world = np.stack([_to_world(obs, c) for c in cand])
                 if self.use_projection:
                     t2 = time.perf_counter()
                     res = self.projection.solve(ref, v_prev, w_prev, peds, cells)
+                    for alt in self._retry_order(idx, reward, safe):
+                        if res.accepted:
+                            break
+                        info["projection_retries"] = info.get("projection_retries", 0.0) + 1.0
+                        res = self.projection.solve(cand[alt], v_prev, w_prev, peds, cells)
                     info["project_ms"] = 1e3 * (time.perf_counter() - t2)
                     v_cmd, w_cmd, was_stopped = projected_command(res, v_prev, w_prev, dt_env=self._dt)
                     action = (v_cmd, w_cmd)
@@ -241,6 +253,14 @@ class SoGuDiffPlanner(Planner):
         if states:
             self._last_id = episode_ids[-1]
         return actions
+
+    def _retry_order(self, chosen: int, reward: np.ndarray, safe: np.ndarray) -> list[int]:
+        """The candidates tried after a rejected projection of ``chosen``: the selector's order (safe ones
+        first, then by reward), at most ``retry_candidates`` of them (none by default, as in the paper)."""
+        if self.retry_candidates == 0:
+            return []
+        order = sorted(range(len(reward)), key=lambda i: (not bool(safe[i]), -float(reward[i])))
+        return [i for i in order if i != chosen][: self.retry_candidates]
 
     @staticmethod
     def _reference_states(ref: np.ndarray, v0: float, w0: float) -> np.ndarray:
