@@ -51,6 +51,8 @@ def test_filter_dir_writes_a_loadable_set_and_refuses_other_parameters(tmp_path,
     assert (result["samples_in"], result["samples"]) == (3, 2)
     data = DemoDataset(dst)
     assert len(data) == 2 and json.loads((dst / "shard_00000.json").read_text())["samples"] == 2
+    assert sorted(p.name for p in dst.iterdir()) == ["filter.json", "generator.json", "shard_00000.json",
+                                                     "shard_00000.npz"]  # no temporary file left
     assert filter_dir(src, dst, 0.1) == json.loads((dst / "filter.json").read_text())  # rerun: no-op
     assert main([str(src), str(dst), "--max-loss", "0.3"]) == 2
     assert "other parameters" in capsys.readouterr().err

@@ -19,7 +19,7 @@ not be filtered this way.
     python -m planners.sogudiff.demos_filter data/demos/pass_encounters_12 \\
         data/demos/pass_encounters_12_matched --max-loss 0.1
 
-The output directory gets the same shard layout (shard_XXXXX.npz / .json, generator.json) plus
+The output directory gets the same shard layout (shard_00000.npz / .json, ..., generator.json) plus
 ``filter.json`` with the parameters and counts; a rerun with the same parameters is a no-op, with
 other parameters it is refused.
 """
@@ -67,8 +67,9 @@ def _filter_shard(src: Path, dst: Path, max_loss: float) -> dict:
     data = DemoDataset._read_shard(src)
     keep = keep_mask(data, max_loss)
     out = {k: (v if k == "maps" else v[keep]) for k, v in data.items()}
-    tmp = dst.with_suffix(".tmp.npz")
-    np.savez_compressed(tmp, **out)
+    tmp = dst.parent / f".{dst.name}.tmp"  # not matched by shard_*.npz if the run is interrupted
+    with open(tmp, "wb") as fh:
+        np.savez_compressed(fh, **out)
     tmp.replace(dst)
     arm = out["arm"]
     counts = {name: int((arm == code).sum()) for name, code in ARMS.items()}
