@@ -39,6 +39,11 @@ from planners.sogudiff.dataset import ARMS, DemoDataset
 FILTER_VERSION = 1
 
 
+def _check_max_loss(max_loss: float) -> None:
+    if not (np.isfinite(max_loss) and max_loss >= 0):
+        raise ValueError(f"max_loss = {max_loss!r}; allowed: a finite number of metres >= 0")
+
+
 def progress(traj_xy: np.ndarray, goal: np.ndarray) -> np.ndarray:
     """Progress of each plan towards its goal [K] (m): ``traj_xy[:, -1] . goal / |goal|``."""
     g = np.asarray(goal, dtype=np.float64)
@@ -49,8 +54,7 @@ def progress(traj_xy: np.ndarray, goal: np.ndarray) -> np.ndarray:
 def keep_mask(arrays: dict, max_loss: float) -> np.ndarray:
     """bool [K]: neutral demonstrations, and styled ones within ``max_loss`` m of their scene's neutral
     mean progress (styled ones of a scene without a neutral demonstration are kept)."""
-    if not (np.isfinite(max_loss) and max_loss >= 0):
-        raise ValueError(f"max_loss = {max_loss!r}; allowed: a finite number of metres >= 0")
+    _check_max_loss(max_loss)
     prog = progress(arrays["traj_xy"], arrays["goal"])
     scene = np.asarray(arrays["scene_id"])
     neutral = np.asarray(arrays["arm"]) == ARMS["neutral"]
@@ -79,8 +83,7 @@ def _filter_shard(src: Path, dst: Path, max_loss: float) -> dict:
 def filter_dir(src: Path, dst: Path, max_loss: float) -> dict:
     """Write the progress-matched copy of ``src`` into ``dst``; returns the ``filter.json`` content."""
     src, dst = Path(src), Path(dst)
-    if not (np.isfinite(max_loss) and max_loss >= 0):
-        raise ValueError(f"max_loss = {max_loss!r}; allowed: a finite number of metres >= 0")
+    _check_max_loss(max_loss)
     shards = sorted(src.glob("shard_*.npz"))
     if not shards:
         raise ValueError(f"{src}: no shard_*.npz files (expected a directory written by planners.sogudiff.demos)")
