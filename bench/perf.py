@@ -121,29 +121,45 @@ def bench_overhead(num_scenes: int = 100, repeats: int = 9) -> None:
                 [[b, f, f"{f / b:.3f}", f"{paired:.3f}", "<= 1.10", t500, "<= 120"]])
 
 
-def bench_joblib(planners: tuple[str, ...] = ("sfm", "orca"), suite: str = "random_crowd", parts: int = 2) -> None:
+def bench_joblib(planners: tuple[str, ...] = ("sfm", "orca"), suite: str = "random_crowd", parts: int = 2,
+                 repeats: int = 5) -> None:
     """A Hydra multirun of ``planners`` on the whole ``suite``: the basic launcher (one process, jobs in
     sequence) vs ``hydra/launcher=joblib`` on 2 processes, each job split into ``parts`` interleaved
-    parts (``suite.parts``).  Wall time of the whole command, start-up included; target ratio <= 0.60."""
+    parts (``suite.parts``).  Wall time of the whole command, start-up included; ``repeats`` interleaved
+    pairs, the median of the paired ratios against the target <= 0.60.  The same two commands on 2
+    episodes per job give the fixed cost (interpreter and Hydra start-up, config composition, worker
+    start, imports and compiled-kernel loading) that the work itself does not amortise."""
     import os
     import subprocess
     import sys
 
-    def multirun(launcher: str) -> float:
+    def multirun(launcher: str, stop: int | None = None) -> float:
         with tempfile.TemporaryDirectory() as d:
             cmd = [sys.executable, "-m", "bench.evaluate", "-m", f"planner={','.join(planners)}",
                    f"suite={suite}", f"suite.parts={parts}", f"suite.part={','.join(map(str, range(parts)))}",
                    "run.progress=false", "run.report=false", f"hydra.sweep.dir={d}", f"hydra/launcher={launcher}"]
+            if stop is not None:
+                cmd.append(f"suite.stop={stop}")
             if launcher == "joblib":
                 cmd.append("hydra.launcher.n_jobs=2")
             t0 = time.perf_counter()
             subprocess.run(cmd, check=True, capture_output=True, env=dict(os.environ, HYDRA_FULL_ERROR="1"))
             return time.perf_counter() - t0
 
-    seq, par = multirun("basic"), multirun("joblib")
-    print_table(f"Hydra multirun of {', '.join(planners)} on {suite} ({parts} parts each)",
-                ["basic launcher s", "joblib, 2 processes s", "ratio", "target"],
-                [[seq, par, f"{par / seq:.3f}", "<= 0.60"]])
+    seq, par, fseq, fpar = [], [], [], []
+    for _ in range(repeats):
+        seq.append(multirun("basic"))
+        par.append(multirun("joblib"))
+        fseq.append(multirun("basic", stop=2 * parts))
+        fpar.append(multirun("joblib", stop=2 * parts))
+    med = statistics.median
+    paired = med(p / s for s, p in zip(seq, par))
+    print_table(f"Hydra multirun of {', '.join(planners)} on {suite} ({parts} parts each; median of {repeats} "
+                f"interleaved pairs)",
+                ["basic launcher s", "joblib, 2 processes s", "median paired ratio", "target",
+                 "fixed cost basic / joblib s (2 episodes per job)", "ratio of the work alone"],
+                [[med(seq), med(par), f"{paired:.3f}", "<= 0.60", f"{med(fseq):.2f} / {med(fpar):.2f}",
+                  f"{(med(par) - med(fpar)) / (med(seq) - med(fseq)):.3f}"]])
 
 
 def bench_sogudiff(num_scenes: int = 8, steps: int = 20) -> None:

@@ -58,3 +58,21 @@ def test_filter_dir_writes_a_loadable_set_and_refuses_other_parameters(tmp_path,
     assert "other parameters" in capsys.readouterr().err
     with pytest.raises(ValueError, match="no shard"):
         filter_dir(tmp_path / "empty", tmp_path / "out", 0.1)
+
+
+def test_axes_limits_the_filter_to_the_named_axes(tmp_path):
+    # scene 1: neutral 1.0; a slow pass-styled plan (0.5) and a slow prox-styled plan (0.4)
+    data = _shard([1.0, 0.5, 0.4], [1, 1, 1], [0, 1, 1])
+    data["style"][2] = (1.0, 0.0, 0.0, 0.0)
+    assert keep_mask(data, 0.1).tolist() == [True, False, False]
+    assert keep_mask(data, 0.1, axes=["prox"]).tolist() == [True, True, False]
+    assert keep_mask(data, 0.1, axes=["pass", "yield"]).tolist() == [True, False, True]
+    with pytest.raises(ValueError, match="allowed: a non-empty subset"):
+        keep_mask(data, 0.1, axes=["speed"])
+    src, dst = tmp_path / "src", tmp_path / "dst"
+    src.mkdir()
+    np.savez_compressed(src / "shard_00000.npz", **data)
+    assert filter_dir(src, dst, 0.1, axes=["prox"])["samples"] == 2
+    assert json.loads((dst / "filter.json").read_text())["axes"] == ["prox"]
+    with pytest.raises(ValueError, match="other parameters"):
+        filter_dir(src, dst, 0.1)  # the same max_loss over every axis is another data set

@@ -14,10 +14,14 @@ a model trained on them steers the passing side but stalls (``sogudiff_allenc.pt
 styled plans that pass on the requested side *without* slowing down keeps 63 % of them at
 ``max_loss = 0.1`` and widens their lateral separation (final lateral offset +0.18 / -0.21 m at
 pass -1 / +1, against +0.15 / -0.17 m before).  Axes whose style means slowing down (yield) should
-not be filtered this way.
+not be filtered this way: ``--axes`` limits the filter to the styled demonstrations of the named
+axes (e.g. ``--axes prox``: the expert often realises prox = +1 by standing still, 0.23 m slower than
+neutral on average in the ``training`` stream, and guidance then stalls the robot at prox +1).
 
     python -m planners.sogudiff.demos_filter data/demos/pass_encounters_12 \\
         data/demos/pass_encounters_12_matched --max-loss 0.1
+    python -m planners.sogudiff.demos_filter data/demos/single_axis data/demos/single_axis_prox025 \\
+        --max-loss 0.25 --axes prox
 
 The output directory gets the same shard layout (shard_00000.npz / .json, ..., generator.json) plus
 ``filter.json`` with the parameters and counts; a rerun with the same parameters is a no-op, with
@@ -34,6 +38,7 @@ from pathlib import Path
 
 import numpy as np
 
+from planners.base import STYLE_AXES
 from planners.sogudiff.dataset import ARMS, DemoDataset
 
 FILTER_VERSION = 1
@@ -51,25 +56,39 @@ def progress(traj_xy: np.ndarray, goal: np.ndarray) -> np.ndarray:
     return (np.asarray(traj_xy, dtype=np.float64)[:, -1] * direction).sum(1)
 
 
-def keep_mask(arrays: dict, max_loss: float) -> np.ndarray:
+def _check_axes(axes) -> tuple[str, ...]:
+    axes = tuple(STYLE_AXES if axes is None else axes)
+    unknown = [a for a in axes if a not in STYLE_AXES]
+    if unknown or not axes:
+        raise ValueError(f"axes = {list(axes)!r}; allowed: a non-empty subset of {list(STYLE_AXES)}")
+    return tuple(a for a in STYLE_AXES if a in axes)
+
+
+def keep_mask(arrays: dict, max_loss: float, axes=None) -> np.ndarray:
     """bool [K]: neutral demonstrations, and styled ones within ``max_loss`` m of their scene's neutral
-    mean progress (styled ones of a scene without a neutral demonstration are kept)."""
+    mean progress (styled ones of a scene without a neutral demonstration are kept).  With ``axes``,
+    only styled demonstrations with a non-zero style value on one of those axes are filtered."""
     _check_max_loss(max_loss)
+    axes = _check_axes(axes)
     prog = progress(arrays["traj_xy"], arrays["goal"])
     scene = np.asarray(arrays["scene_id"])
     neutral = np.asarray(arrays["arm"]) == ARMS["neutral"]
+    cols = [STYLE_AXES.index(a) for a in axes]
+    subject = ~neutral
+    if axes != tuple(STYLE_AXES):
+        subject &= (np.abs(np.asarray(arrays["style"])[:, cols]) > 1e-6).any(axis=1)
     keep = np.ones(len(prog), dtype=bool)
     for sid in np.unique(scene):
         rows = scene == sid
         base = prog[rows & neutral]
         if base.size:
-            keep[rows & ~neutral] = prog[rows & ~neutral] >= base.mean() - max_loss
+            keep[rows & subject] = prog[rows & subject] >= base.mean() - max_loss
     return keep
 
 
-def _filter_shard(src: Path, dst: Path, max_loss: float) -> dict:
+def _filter_shard(src: Path, dst: Path, max_loss: float, axes=None) -> dict:
     data = DemoDataset._read_shard(src)
-    keep = keep_mask(data, max_loss)
+    keep = keep_mask(data, max_loss, axes)
     out = {k: (v if k == "maps" else v[keep]) for k, v in data.items()}
     tmp = dst.parent / f".{dst.name}.tmp"  # not matched by shard_*.npz if the run is interrupted
     with open(tmp, "wb") as fh:
@@ -80,10 +99,11 @@ def _filter_shard(src: Path, dst: Path, max_loss: float) -> dict:
     return {"source": src.name, "samples_in": int(len(keep)), "samples": int(keep.sum()), "counts": counts}
 
 
-def filter_dir(src: Path, dst: Path, max_loss: float) -> dict:
+def filter_dir(src: Path, dst: Path, max_loss: float, axes=None) -> dict:
     """Write the progress-matched copy of ``src`` into ``dst``; returns the ``filter.json`` content."""
     src, dst = Path(src), Path(dst)
     _check_max_loss(max_loss)
+    axes = _check_axes(axes)
     shards = sorted(src.glob("shard_*.npz"))
     if not shards:
         raise ValueError(f"{src}: no shard_*.npz files (expected a directory written by planners.sogudiff.demos)")
@@ -91,9 +111,11 @@ def filter_dir(src: Path, dst: Path, max_loss: float) -> dict:
         raise ValueError(f"{dst}: the output directory must differ from the source")
     params = {"version": FILTER_VERSION, "source": str(src), "max_loss": float(max_loss),
               "rule": "styled kept if progress >= neutral mean progress of the scene - max_loss"}
+    params["axes"] = list(axes)
     record = dst / "filter.json"
     if record.exists():
         old = json.loads(record.read_text())
+        old.setdefault("axes", list(STYLE_AXES))  # records written before --axes existed filtered every axis
         if {k: old.get(k) for k in params} != params:
             raise ValueError(f"{dst} already holds a filtered set with other parameters "
                              f"({ {k: old.get(k) for k in params} }); choose another output directory")
@@ -104,7 +126,7 @@ def filter_dir(src: Path, dst: Path, max_loss: float) -> dict:
         shutil.copyfile(src / "generator.json", dst / "generator.json")
     per_shard = []
     for path in shards:
-        info = _filter_shard(path, dst / path.name, max_loss)
+        info = _filter_shard(path, dst / path.name, max_loss, axes)
         meta_src = path.with_suffix(".json")
         meta = json.loads(meta_src.read_text()) if meta_src.exists() else {}
         meta.update({"samples": info["samples"], "counts": info["counts"], "filtered_from": info["samples_in"]})
@@ -122,9 +144,11 @@ def main(argv=None) -> int:
     parser.add_argument("src", type=Path, help="demonstration directory (shard_*.npz)")
     parser.add_argument("dst", type=Path, help="output directory")
     parser.add_argument("--max-loss", type=float, default=0.1, help="metres of progress a styled plan may lose")
+    parser.add_argument("--axes", nargs="+", default=None, metavar="AXIS",
+                        help=f"filter only the styled demonstrations of these axes (default: all of {list(STYLE_AXES)})")
     args = parser.parse_args(argv)
     try:
-        result = filter_dir(args.src, args.dst, args.max_loss)
+        result = filter_dir(args.src, args.dst, args.max_loss, args.axes)
     except ValueError as err:
         print(f"demos_filter: {err}", file=sys.stderr)
         return 2
