@@ -110,8 +110,8 @@ def filter_dir(src: Path, dst: Path, max_loss: float, axes=None) -> dict:
     if src.resolve() == dst.resolve():
         raise ValueError(f"{dst}: the output directory must differ from the source")
     params = {"version": FILTER_VERSION, "source": str(src), "max_loss": float(max_loss),
-              "rule": "styled kept if progress >= neutral mean progress of the scene - max_loss"}
-    params["axes"] = list(axes)
+              "rule": "styled kept if progress >= neutral mean progress of the scene - max_loss",
+              "axes": list(axes)}
     record = dst / "filter.json"
     if record.exists():
         old = json.loads(record.read_text())
