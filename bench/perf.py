@@ -195,22 +195,40 @@ def bench_sogudiff(num_scenes: int = 8, steps: int = 20) -> None:
     single = 1e3 * statistics.median(totals[5:])
     rows = [["act (one episode)", single, 1e3 * float(np.quantile(totals[5:], 0.9))]]
     rows += [[k.replace("_ms", ""), statistics.median(v[5:]), float(np.quantile(v[5:], 0.9))] for k, v in stages.items()]
-    # lockstep: act_batch over B episodes
-    for B in (8, 32):
-        batch_scenes = [get_scene("random_crowd", i) for i in range(B)]
-        sims = [CrowdSim(sc, cfg) for sc in batch_scenes]
-        planner.reset_batch([scene_info(sc, cfg, 0, i) for i, sc in enumerate(batch_scenes)])
-        per = []
-        for _ in range(5):
-            obs = [s.observation() for s in sims]
-            t0 = time.perf_counter()
-            acts = planner.act_batch(obs, list(range(B)))
-            per.append((time.perf_counter() - t0) / B)
-            for s, (v, w) in zip(sims, acts):
-                if not s.done:
-                    s.step(v, w)
-        rows.append([f"act_batch, per episode-step (B={B})", 1e3 * statistics.median(per),
-                     f"ratio to single {1e3 * statistics.median(per) / single:.2f}"])
+    # lockstep: act_batch over B episodes, with the default runtime and (where a C++ compiler exists) the
+    # batched bfloat16 one (planner.backend=bf16; its first call per batch size compiles, excluded here)
+    backends = ["fused"]
+    try:
+        from planners.sogudiff.runtime_bf16 import check_compiler, cpu_has_fast_bf16
+
+        check_compiler()
+        backends.append("bf16")
+    except RuntimeError as exc:
+        print(f"(bf16 rows skipped: {exc})")
+    for backend in backends:
+        bp = planner if backend == "fused" else SoGuDiffPlanner(backend="bf16", threads=2)
+        for B in (8, 32):
+            batch_scenes = [get_scene("random_crowd", i) for i in range(B)]
+            sims = [CrowdSim(sc, cfg) for sc in batch_scenes]
+            bp.reset_batch([scene_info(sc, cfg, 0, i) for i, sc in enumerate(batch_scenes)])
+            per, parts = [], {k: [] for k in stages}
+            for j in range(11):
+                obs = [s.observation() for s in sims]
+                t0 = time.perf_counter()
+                acts = bp.act_batch(obs, list(range(B)))
+                if j > 0:  # the first call compiles (bf16) or warms up
+                    per.append((time.perf_counter() - t0) / B)
+                    for k in parts:
+                        parts[k].append(float(np.mean([bp.step_info_for(i).get(k, float("nan")) for i in range(B)])))
+                for s, (v, w) in zip(sims, acts):
+                    if not s.done:
+                        s.step(v, w)
+            med = 1e3 * statistics.median(per)
+            split = ", ".join(f"{k.replace('_ms', '')} {statistics.median(v):.1f}" for k, v in parts.items())
+            note = f"ratio to single {med / single:.2f} ({split})"
+            if backend == "bf16":
+                note += f"; threads 2, native bf16 {'yes' if cpu_has_fast_bf16() else 'NO'}"
+            rows.append([f"act_batch {backend}, per episode-step (B={B})", med, note])
     print_table("SoGuDiff planning step (ms; N=5, 20 DDIM steps, per-axis CFG, selector, projection)",
                 ["stage", "median ms", "p90 ms / note"], rows)
 

@@ -10,6 +10,6 @@ num_samples: 5              # N candidates
 ddim_steps: 20
 use_projection: true        # false: the "no projection" ablation
 threads: 2
-backend: fused              # fused (default CPU runtime) | onnx | torch
+backend: fused              # fused (default CPU runtime) | bf16 (act_batch: compiled bfloat16 for batches >= 4; needs a C++ compiler) | onnx | torch
 seed: 0
 retry_candidates: 0        # after a rejected projection, project up to this many other candidates before a controlled stop (0: the paper)

@@ -18,7 +18,8 @@ One control step (paper Sec. IV-B/IV-C, sogudiff-facts 5-6), per episode:
    order, are projected before stopping;
 5. the (v, omega) of the projected state at t = 0.25 s within the robot's limits.
 
-``act_batch`` samples the candidates of all episodes in one model call.  The
+``act_batch`` samples the candidates of all episodes in one model call (with ``backend = bf16``,
+batches of 4 or more run the compiled bfloat16 sampler of :mod:`planners.sogudiff.runtime_bf16`).  The
 style vector, per-axis weights, guidance mode, N and DDIM steps can change during
 an episode (:meth:`set_style`, :meth:`configure`).  Per-stage latencies are
 reported through :meth:`step_info`; the plan and every candidate of the last step
@@ -176,9 +177,6 @@ class SoGuDiffPlanner(Planner):
         return self.act_batch([obs], [self._last_id])[0]
 
     def act_batch(self, observations: Sequence[Observation], episode_ids: Sequence[Any]) -> list[tuple[float, float]]:
-        from planners.sogudiff.projection import controlled_stop, extract_action, nearest_static_cells, projected_command
-        from planners.sogudiff.selector import select
-
         B = len(observations)
         t0 = time.perf_counter()
         cond = {
@@ -199,60 +197,67 @@ class SoGuDiffPlanner(Planner):
             candidates, sample_error = None, f"{type(exc).__name__}: {exc}"
         t_sample = (time.perf_counter() - t0) / B
 
-        actions = []
-        for b, (obs, st) in enumerate(zip(observations, states)):
-            v_prev, w_prev = float(obs.robot[3]), float(obs.robot[4])
-            info = {"sample_ms": 1e3 * t_sample, "select_ms": 0.0, "project_ms": 0.0, "stopped": 0.0,
-                    "projection_rejected": 0.0, "projection_retries": 0.0, "model_fault": 0.0}
-            action = None
-            try:
-                if candidates is None:
-                    raise RuntimeError(sample_error or "sampler failed")
-                cand = candidates[b]
-                finite = np.all(np.isfinite(cand.reshape(cand.shape[0], -1)), axis=1)
-                if not finite.any():
-                    info["model_fault"] = 1.0
-                    raise RuntimeError("no finite candidate (NaN in the model output)")
-                cand = cand[finite]
-                peds = obs.ego_pedestrians()[obs.pedestrian_mask]
-                cells = nearest_static_cells(obs.local_map) if obs.has_map else np.zeros((0, 2))
-                t1 = time.perf_counter()
-                idx, reward, safe = select(cand, obs.ego_goal(), peds, cells)
-                info["select_ms"] = 1e3 * (time.perf_counter() - t1)
-                ref = cand[idx]
-                st.candidates_world = np.stack([_to_world(obs, c) for c in cand])
-                if self.use_projection:
-                    t2 = time.perf_counter()
-                    res = self.projection.solve(ref, v_prev, w_prev, peds, cells)
-                    for alt in self._retry_order(idx, reward, safe):
-                        if res.accepted:
-                            break
-                        info["projection_retries"] = info.get("projection_retries", 0.0) + 1.0
-                        res = self.projection.solve(cand[alt], v_prev, w_prev, peds, cells)
-                    info["project_ms"] = 1e3 * (time.perf_counter() - t2)
-                    v_cmd, w_cmd, was_stopped = projected_command(res, v_prev, w_prev, dt_env=self._dt)
-                    action = (v_cmd, w_cmd)
-                    if was_stopped:
-                        info["projection_rejected"] = 1.0
-                        info["stopped"] = 1.0
-                    else:
-                        st.plan_world = _to_world(obs, res.states[:, :2])
-                else:
-                    action = extract_action(self._reference_states(ref, v_prev, w_prev), v_prev, w_prev)
-                    st.plan_world = _to_world(obs, ref)
-            except Exception as exc:
-                info["fault"] = f"{type(exc).__name__}: {exc}"
-                action = None
-            if action is None or not all(math.isfinite(a) for a in action):
-                action = controlled_stop(v_prev, w_prev)
-                info["stopped"] = 1.0
-            st.step += 1
-            st.info = info
-            actions.append((float(action[0]), float(action[1])))
+        actions = [self._finish_step(b, obs, st, candidates, sample_error, t_sample)
+                   for b, (obs, st) in enumerate(zip(observations, states))]
         self._info = {k: v for k, v in states[-1].info.items() if isinstance(v, float)} if states else {}
         if states:
             self._last_id = episode_ids[-1]
         return actions
+
+    def _finish_step(self, b: int, obs: Observation, st: "_EpisodeState", candidates, sample_error: str,
+                     t_sample: float) -> tuple[float, float]:
+        """Selector -> projection -> (v, omega) for episode ``b`` of a batch (Sec. IV-B, IV-C); never raises."""
+        from planners.sogudiff.projection import controlled_stop, extract_action, nearest_static_cells, projected_command
+        from planners.sogudiff.selector import select
+
+        v_prev, w_prev = float(obs.robot[3]), float(obs.robot[4])
+        info = {"sample_ms": 1e3 * t_sample, "select_ms": 0.0, "project_ms": 0.0, "stopped": 0.0,
+                "projection_rejected": 0.0, "projection_retries": 0.0, "model_fault": 0.0}
+        action = None
+        try:
+            if candidates is None:
+                raise RuntimeError(sample_error or "sampler failed")
+            cand = candidates[b]
+            finite = np.all(np.isfinite(cand.reshape(cand.shape[0], -1)), axis=1)
+            if not finite.any():
+                info["model_fault"] = 1.0
+                raise RuntimeError("no finite candidate (NaN in the model output)")
+            cand = cand[finite]
+            peds = obs.ego_pedestrians()[obs.pedestrian_mask]
+            cells = nearest_static_cells(obs.local_map) if obs.has_map else np.zeros((0, 2))
+            t1 = time.perf_counter()
+            idx, reward, safe = select(cand, obs.ego_goal(), peds, cells)
+            info["select_ms"] = 1e3 * (time.perf_counter() - t1)
+            ref = cand[idx]
+            st.candidates_world = np.stack([_to_world(obs, c) for c in cand])
+            if self.use_projection:
+                t2 = time.perf_counter()
+                res = self.projection.solve(ref, v_prev, w_prev, peds, cells)
+                for alt in self._retry_order(idx, reward, safe):
+                    if res.accepted:
+                        break
+                    info["projection_retries"] = info.get("projection_retries", 0.0) + 1.0
+                    res = self.projection.solve(cand[alt], v_prev, w_prev, peds, cells)
+                info["project_ms"] = 1e3 * (time.perf_counter() - t2)
+                v_cmd, w_cmd, was_stopped = projected_command(res, v_prev, w_prev, dt_env=self._dt)
+                action = (v_cmd, w_cmd)
+                if was_stopped:
+                    info["projection_rejected"] = 1.0
+                    info["stopped"] = 1.0
+                else:
+                    st.plan_world = _to_world(obs, res.states[:, :2])
+            else:
+                action = extract_action(self._reference_states(ref, v_prev, w_prev), v_prev, w_prev)
+                st.plan_world = _to_world(obs, ref)
+        except Exception as exc:
+            info["fault"] = f"{type(exc).__name__}: {exc}"
+            action = None
+        if action is None or not all(math.isfinite(a) for a in action):
+            action = controlled_stop(v_prev, w_prev)
+            info["stopped"] = 1.0
+        st.step += 1
+        st.info = info
+        return float(action[0]), float(action[1])
 
     def _retry_order(self, chosen: int, reward: np.ndarray, safe: np.ndarray) -> list[int]:
         """The candidates tried after a rejected projection of ``chosen``: the selector's order (safe ones

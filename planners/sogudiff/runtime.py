@@ -68,7 +68,7 @@ from planners.sogudiff.guidance import (VARIANTS, check_mode, guidance_coefficie
                                         validate_styles)
 from planners.sogudiff.model import SoGuDiffCheckpoint, SoGuDiffModel, load_checkpoint
 
-BACKENDS = ("fused", "torch", "onnx")
+BACKENDS = ("fused", "torch", "onnx", "bf16")
 ONNX_OPSET = 18
 _INPUTS = ("start", "goal", "obstacles", "obstacle_mask", "map", "has_map", "style", "coef", "noise")
 
@@ -193,7 +193,12 @@ class GuidedSampler:
         self.model.eval()
         self._runners: dict = {}
         self._lock = threading.Lock()
-        if backend == "fused":
+        if backend == "bf16":
+            from planners.sogudiff.runtime_bf16 import check_compiler
+
+            check_compiler()
+        self._packed = None
+        if backend == "fused" or (backend == "bf16" and not FusedUNet.unsupported(self.model.cfg)):
             self._packed = FusedUNet(self.model)
             self._fused_time_terms = self._packed.time_terms(self.timesteps)
 
@@ -225,16 +230,28 @@ class GuidedSampler:
         return np.concatenate(out).astype(np.float32)
 
     def _runner(self, batch: int, variant_ids: tuple, feeds: dict):
-        key = (batch, variant_ids)
+        backend = self.backend
+        if backend == "bf16":
+            from planners.sogudiff.runtime_bf16 import MIN_BATCH, padded_batch
+
+            if batch >= MIN_BATCH:
+                batch = padded_batch(batch)  # static shapes: one compiled graph per power of two
+            else:
+                backend = "fused" if self._packed is not None else "torch"
+        key = (batch, variant_ids, backend)
         with self._lock:
             runner = self._runners.get(key)
             if runner is None:
                 graph = SamplerGraph(self.model, variant_ids, self.mode, batch, self.num_samples, self.timesteps,
                                      self.c_x, self.c_eps)
-                if self.backend == "onnx":
+                if backend == "onnx":
                     runner = _OnnxRunner(export_onnx(graph, feeds), self.threads)
-                elif self.backend == "fused":
+                elif backend == "fused":
                     runner = _FusedRunner(graph, self._packed, self._fused_time_terms, self.threads)
+                elif backend == "bf16":
+                    from planners.sogudiff.runtime_bf16 import BF16Runner
+
+                    runner = BF16Runner(graph, self.threads)
                 else:
                     runner = _TorchRunner(graph, self.threads, self.device)
                 self._runners[key] = runner
@@ -282,13 +299,18 @@ class FusedUNet:
     ``default`` config; anything else raises and should use ``backend="torch"``.
     """
 
+    @staticmethod
+    def unsupported(cfg) -> list[str]:
+        """The config keys that keep the fused runtime from running ``cfg`` (empty when it can)."""
+        return [k for k, ok in (("norm", cfg.norm == "layer"), ("skip_style", cfg.skip_style == "level"),
+                                ("skip_merge", cfg.skip_merge == "add"),
+                                ("self_attention", not cfg.self_attention),
+                                ("feed_forward", not cfg.feed_forward),
+                                ("transformer_proj", not cfg.transformer_proj)) if not ok]
+
     def __init__(self, model: SoGuDiffModel):
         cfg = model.cfg
-        unsupported = [k for k, ok in (("norm", cfg.norm == "layer"), ("skip_style", cfg.skip_style == "level"),
-                                       ("skip_merge", cfg.skip_merge == "add"),
-                                       ("self_attention", not cfg.self_attention),
-                                       ("feed_forward", not cfg.feed_forward),
-                                       ("transformer_proj", not cfg.transformer_proj)) if not ok]
+        unsupported = self.unsupported(cfg)
         if unsupported:
             raise ValueError(f"backend='fused' does not support this model config ({', '.join(f'{k}={getattr(cfg, k)!r}' for k in unsupported)}); "
                              f"use backend='torch' (or 'onnx')")
