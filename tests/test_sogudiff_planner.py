@@ -120,3 +120,52 @@ def test_rejected_projection_retries_other_candidates(planner, monkeypatch, retr
 def test_retry_candidates_is_validated():
     with pytest.raises(ValueError, match="retry_candidates"):
         SoGuDiffPlanner(retry_candidates=-1)
+
+
+@pytest.mark.parametrize("stop_accepted", [True, False])
+def test_evasive_stop_projects_a_braking_reference_after_a_rejection(planner, monkeypatch, stop_accepted):
+    """evasive_stop: after the candidate's projection is rejected, the braking reference is projected and,
+    if accepted, followed instead of the controlled stop; otherwise the controlled stop as before."""
+    import dataclasses
+
+    from bench.runner import scene_info
+    from envs.simulator import CrowdSim, SimConfig
+    from planners.sogudiff.projection import braking_reference
+
+    scene = get_scene("geometric_100", 50)
+    sim = CrowdSim(scene, SimConfig())
+    planner.reset(scene_info(scene, SimConfig(), 0, "evasive"))
+    obs = sim.observation()
+    real_solve = planner.projection.solve
+    refs = []
+
+    def solve(ref, *args, **kwargs):  # the candidate is rejected; the braking reference as parametrised
+        refs.append(np.array(ref))
+        res = real_solve(ref, *args, **kwargs)
+        ok = len(refs) == 2 and stop_accepted
+        return dataclasses.replace(res, accepted=ok, reason="ok" if ok else "test")
+
+    monkeypatch.setattr(planner.projection, "solve", solve)
+    monkeypatch.setattr(planner, "evasive_stop", True)
+    v, w = planner.act(obs)
+    info = planner.step_info()
+    assert len(refs) == 2
+    np.testing.assert_allclose(refs[1], braking_reference(obs.robot[3], planner.projection.config))
+    assert info["projection_rejected"] == 1.0
+    assert info["evasive_stop"] == float(stop_accepted) and info["stopped"] == float(not stop_accepted)
+    if not stop_accepted:
+        assert v == pytest.approx(max(0.0, obs.robot[3] - 0.375))
+
+
+def test_braking_reference_known_values():
+    from planners.sogudiff.projection import ProjectionConfig, braking_reference
+
+    cfg = ProjectionConfig()
+    ref = braking_reference(0.9, cfg)  # a = 1.5 m/s^2: stops after 0.6 s (node 12) at 0.27 m
+    assert ref.shape == (cfg.num_nodes, 2) and np.all(ref[:, 1] == 0.0)
+    assert ref[0, 0] == 0.0 and ref[1, 0] == pytest.approx(0.9 * 0.05 - 0.75 * 0.05 ** 2)
+    assert ref[12, 0] == pytest.approx(0.27) and ref[-1, 0] == pytest.approx(0.27)
+    assert np.all(np.diff(ref[:, 0]) >= 0)
+    np.testing.assert_array_equal(braking_reference(0.0, cfg), 0.0)
+    with pytest.raises(ValueError, match="v0"):
+        braking_reference(float("nan"), cfg)

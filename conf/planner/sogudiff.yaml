@@ -13,3 +13,6 @@ threads: 2
 backend: fused              # fused (default CPU runtime) | bf16 (act_batch: compiled bfloat16 for batches >= 4; needs a C++ compiler) | onnx | torch
 seed: 0
 retry_candidates: 0        # after a rejected projection, project up to this many other candidates before a controlled stop (0: the paper)
+# evasive_stop (default false, the paper): after a rejected projection, project a braking reference and follow it
+# if accepted, before the controlled stop; set it with +planner.evasive_stop=true (kept out of this file so that
+# the config hashes of the shipped result directories stay valid)

@@ -15,7 +15,9 @@ One control step (paper Sec. IV-B/IV-C, sogudiff-facts 5-6), per episode:
    set, a solver exception), a controlled stop for that step, counted in the
    episode log - never an exception out of ``act``.  With ``retry_candidates = k``
    (0 by default, the paper's rule) up to k further candidates, in the selector's
-   order, are projected before stopping;
+   order, are projected before stopping; with ``evasive_stop`` (off by default) the
+   braking reference of :func:`~planners.sogudiff.projection.braking_reference` is projected
+   next and followed if accepted, so that the clearance constraints can steer the stop;
 5. the (v, omega) of the projected state at t = 0.25 s within the robot's limits.
 
 ``act_batch`` samples the candidates of all episodes in one model call (with ``backend = bf16``,
@@ -102,7 +104,7 @@ class SoGuDiffPlanner(Planner):
                  scene_weight: float = 1.0, guidance_mode: str = "per_axis", normalize_weights: bool = True,
                  num_samples: int = 5, ddim_steps: int = 20, use_projection: bool = True, threads: int = 2,
                  backend: str = "fused", seed: int = 0, projection: Optional[dict] = None,
-                 retry_candidates: int = 0):
+                 retry_candidates: int = 0, evasive_stop: bool = False):
         from planners.sogudiff.projection import FeasibilityProjection, ProjectionConfig
         from planners.sogudiff.runtime import GuidedSampler
 
@@ -112,6 +114,7 @@ class SoGuDiffPlanner(Planner):
             raise ValueError(f"retry_candidates = {retry_candidates!r}; allowed: an integer >= 0 (0 = the paper's "
                              f"controlled stop at the first rejected projection)")
         self.retry_candidates = int(retry_candidates)
+        self.evasive_stop = bool(evasive_stop)
         path = resolve_checkpoint(checkpoint)
         self.checkpoint = path
         self.fingerprint = file_fingerprint(path)
@@ -207,12 +210,14 @@ class SoGuDiffPlanner(Planner):
     def _finish_step(self, b: int, obs: Observation, st: "_EpisodeState", candidates, sample_error: str,
                      t_sample: float) -> tuple[float, float]:
         """Selector -> projection -> (v, omega) for episode ``b`` of a batch (Sec. IV-B, IV-C); never raises."""
-        from planners.sogudiff.projection import controlled_stop, extract_action, nearest_static_cells, projected_command
+        from planners.sogudiff.projection import (braking_reference, controlled_stop, extract_action,
+                                                  nearest_static_cells, projected_command)
         from planners.sogudiff.selector import select
 
         v_prev, w_prev = float(obs.robot[3]), float(obs.robot[4])
         info = {"sample_ms": 1e3 * t_sample, "select_ms": 0.0, "project_ms": 0.0, "stopped": 0.0,
-                "projection_rejected": 0.0, "projection_retries": 0.0, "model_fault": 0.0}
+                "projection_rejected": 0.0, "projection_retries": 0.0, "model_fault": 0.0,
+                "evasive_stop": 0.0}
         action = None
         try:
             if candidates is None:
@@ -238,6 +243,13 @@ class SoGuDiffPlanner(Planner):
                         break
                     info["projection_retries"] = info.get("projection_retries", 0.0) + 1.0
                     res = self.projection.solve(cand[alt], v_prev, w_prev, peds, cells)
+                if not res.accepted and self.evasive_stop:
+                    stop = self.projection.solve(braking_reference(v_prev, self.projection.config), v_prev, w_prev,
+                                                 peds, cells)
+                    if stop.accepted:  # brake along a path that keeps the clearance instead of straight ahead
+                        res = stop
+                        info["evasive_stop"] = 1.0
+                        info["projection_rejected"] = 1.0
                 info["project_ms"] = 1e3 * (time.perf_counter() - t2)
                 v_cmd, w_cmd, was_stopped = projected_command(res, v_prev, w_prev, dt_env=self._dt)
                 action = (v_cmd, w_cmd)

@@ -1131,6 +1131,19 @@ def extract_action(result_or_states: Union[ProjectionResult, np.ndarray], v_prev
     return v, w
 
 
+def braking_reference(v0: float, config: ProjectionConfig = ProjectionConfig()) -> np.ndarray:
+    """Ego-frame reference ``[N+1, 2]`` of braking straight ahead from speed ``v0`` at the largest
+    deceleration (s_k = v0 t_k - a t_k^2 / 2 until standstill): the evasive-stop fallback projects it, so
+    that the clearance constraints of eq. (3) can steer the stop out of a pedestrian's way."""
+    if not np.isfinite(v0):
+        raise ValueError(f"braking_reference: v0 must be finite, got {v0!r}")
+    v0 = min(max(float(v0), 0.0), config.v_max)
+    t = np.arange(config.num_nodes) * config.dt
+    t_stop = v0 / config.accel_max
+    s = np.where(t < t_stop, v0 * t - 0.5 * config.accel_max * t ** 2, 0.5 * v0 * t_stop)
+    return np.column_stack([s, np.zeros_like(s)])
+
+
 def projected_command(result: ProjectionResult, v_prev: float, w_prev: float, dt_env: float = 0.25,
                       config: ProjectionConfig = ProjectionConfig()):
     """(v, omega, stopped): :func:`extract_action` if the projection was accepted, else :func:`controlled_stop`.

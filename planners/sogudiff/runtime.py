@@ -25,6 +25,9 @@ the result unchanged.  Backends (all checked against each other in the tests):
   a GPU).
 * ``onnx``: :class:`SamplerGraph` exported to ONE ONNX graph (the steps unrolled, CFG inside) and run
   by onnxruntime; the export costs ~15-50 s per (batch size, variant set) and process.
+* ``bf16``: for batches of 4 or more scenes (``act_batch``), one denoising step in bfloat16 compiled by
+  ``torch.compile`` (:mod:`planners.sogudiff.runtime_bf16`; AMX / AVX512-BF16 CPUs, a C++ compiler);
+  smaller batches run ``fused``.
 
 Compute budget (2-core Xeon, ``python -m planners.sogudiff.runtime``; B = 1, N = 5, per-axis mode with a
 single-axis style, so 5 of the 6 variants; median of 30 calls, one thread; other jobs were running on
@@ -162,8 +165,8 @@ class GuidedSampler:
     only supports ``joint``.  ``style_weight``: w (scalar or one per axis, default 5), normalised
     over the active axes when ``normalize_weights``; ``scene_weight``: w_s (default 1).
     ``threads``: intra-op threads of the torch / onnx backends (the fused one is single-threaded).
-    ``backend``: ``fused`` (numba, default), ``torch`` (eager) or ``onnx`` (onnxruntime); ``device``
-    applies to the torch backend only.
+    ``backend``: ``fused`` (numba, default), ``torch`` (eager), ``onnx`` (onnxruntime) or ``bf16``
+    (compiled bfloat16 for batches >= 4, ``fused`` below); ``device`` applies to the torch backend only.
     """
 
     def __init__(self, checkpoint: Union[str, "object", SoGuDiffCheckpoint], num_samples: int = 5,
