@@ -7,9 +7,9 @@ times faster than float32; this runtime uses that for large batches:
 
 * the conditioning (token encoder, cross-attention K/V) runs once per call in float32, eager torch;
 * ONE denoising step -- the U-Net in bfloat16, the CFG combination of eq. (2) and the DDIM update in
-  float32 -- is compiled by ``torch.compile`` (inductor with weight freezing: fused elementwise C++
-  loops, pre-packed oneDNN matrix products), with the step's modulation terms and DDIM coefficients as inputs, so the same compiled
-  graph serves all 20 steps;
+  float32 -- is compiled by ``torch.compile`` (inductor, with its ``freezing`` option: fused
+  elementwise C++ loops, oneDNN matrix products), with the step's modulation terms and DDIM
+  coefficients as inputs, so the same compiled graph serves all 20 steps;
 * shapes are static: a batch of ``B`` scenes is padded to the next power of two (repeating the last
   scene, whose extra rows are dropped), so a job compiles at most a handful of graphs (~20 s each, once
   per process; inductor caches them on disk for later processes).
@@ -100,7 +100,8 @@ class BF16Runner:
         self._threads = torch_threads
         self.graph, self.threads = graph, int(threads)
         unet = copy.deepcopy(graph.model.unet).to(torch.bfloat16).eval()
-        # freezing: the weights become constants (folded, pre-packed for oneDNN); ~10 % faster here
+        # inductor's freezing option: measured ~10 % faster here; a second model in the same process still
+        # gets its own weights (tests/test_runtime_bf16.py)
         self.step = torch.compile(_Denoise(unet, graph.b, graph.v, graph.n), dynamic=False,
                                   options={"freezing": True})
         self.terms = [_cast(t, torch.bfloat16) for t in graph.time_terms]
