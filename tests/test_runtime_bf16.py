@@ -5,7 +5,7 @@ import pytest
 
 from envs.scenarios import get_scene
 from envs.simulator import CrowdSim, SimConfig
-from planners.sogudiff.planner import DEFAULT_CHECKPOINT
+from planners.sogudiff.planner import DEFAULT_CHECKPOINT, observation_conditioning
 from planners.sogudiff.runtime import GuidedSampler
 from planners.sogudiff.runtime_bf16 import check_compiler, padded_batch
 
@@ -26,13 +26,8 @@ needs_compiler = pytest.mark.skipif(not _has_compiler(), reason="no C++ compiler
 
 def _cond(num: int) -> dict:
     """Conditioning of the first observation of ``num`` random_crowd scenes."""
-    obs = [CrowdSim(get_scene("random_crowd", i), SimConfig()).observation() for i in range(num)]
-    return {"start": np.array([[o.robot[3], o.robot[4]] for o in obs], np.float32),
-            "goal": np.array([o.ego_goal() for o in obs], np.float32),
-            "obstacles": np.array([o.ego_pedestrians() for o in obs], np.float32),
-            "obstacle_mask": np.array([o.pedestrian_mask for o in obs]),
-            "map": np.array([o.local_map for o in obs], np.float32),
-            "has_map": np.array([o.has_map for o in obs])}
+    return observation_conditioning([CrowdSim(get_scene("random_crowd", i), SimConfig()).observation()
+                                     for i in range(num)])
 
 
 def test_padded_batch_is_the_next_power_of_two():

@@ -89,6 +89,19 @@ def resolve_checkpoint(checkpoint: Optional[str]) -> Path:
     return path
 
 
+def observation_conditioning(observations: Sequence[Observation]) -> dict:
+    """The sampler's batched ego-frame conditioning for observations (step 1 of the module docstring):
+    start token (v0, omega0), goal, the 10 nearest pedestrians with their mask, the local map."""
+    return {
+        "start": np.array([[o.robot[3], o.robot[4]] for o in observations], dtype=np.float32),
+        "goal": np.array([o.ego_goal() for o in observations], dtype=np.float32),
+        "obstacles": np.array([o.ego_pedestrians() for o in observations], dtype=np.float32),
+        "obstacle_mask": np.array([o.pedestrian_mask for o in observations], dtype=bool),
+        "map": np.array([o.local_map for o in observations], dtype=np.float32),
+        "has_map": np.array([o.has_map for o in observations], dtype=bool),
+    }
+
+
 def _to_world(obs: Observation, xy_ego: np.ndarray) -> np.ndarray:
     c, s = math.cos(obs.heading), math.sin(obs.heading)
     return obs.position + np.asarray(xy_ego) @ np.array([[c, s], [-s, c]])
@@ -182,14 +195,7 @@ class SoGuDiffPlanner(Planner):
     def act_batch(self, observations: Sequence[Observation], episode_ids: Sequence[Any]) -> list[tuple[float, float]]:
         B = len(observations)
         t0 = time.perf_counter()
-        cond = {
-            "start": np.array([[o.robot[3], o.robot[4]] for o in observations], dtype=np.float32),
-            "goal": np.array([o.ego_goal() for o in observations], dtype=np.float32),
-            "obstacles": np.array([o.ego_pedestrians() for o in observations], dtype=np.float32),
-            "obstacle_mask": np.array([o.pedestrian_mask for o in observations], dtype=bool),
-            "map": np.array([o.local_map for o in observations], dtype=np.float32),
-            "has_map": np.array([o.has_map for o in observations], dtype=bool),
-        }
+        cond = observation_conditioning(observations)
         style = np.repeat(self.style[None, :].astype(np.float32), B, axis=0)
         states = [self._episodes.setdefault(eid, _EpisodeState(seed=self.base_seed)) for eid in episode_ids]
         seed = int((self.base_seed * 7919 + sum(st.seed * 31 + st.step for st in states)) % (2**31 - 1))
