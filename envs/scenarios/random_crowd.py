@@ -55,8 +55,14 @@ def _draw_away(rng: np.random.RandomState, others: list[tuple[float, float]], mi
 def generate(index: int) -> Scene:
     """Scene ``index`` (0..499) of the random-crowd comparison set."""
     index = check_index(SUITE, index, SIZE)
-    seed = SEED_OFFSET + index
-    rng = np.random.RandomState(seed)
+    return scene_from_seed(SEED_OFFSET + index, index=index)
+
+
+def scene_from_seed(seed: int, index: int = -1, suite: str = SUITE) -> Scene:
+    """A scene of the random-crowd distribution drawn with ``seed`` (the draw order of the module
+    docstring).  The comparison set is seeds 1010-1509; the learned baselines train and validate on
+    seeds outside that range (:mod:`baselines.value_rl.train`)."""
+    rng = np.random.RandomState(int(seed))
     radius = DEFAULT_RADIUS
     sep = _separation(radius)
 
@@ -80,5 +86,5 @@ def generate(index: int) -> Scene:
 
     return resting_crowd_scene(
         robot_start=(px, py, heading), goal=(gx, gy), ped_positions=np.array(starts[1:]),
-        ped_goals=np.array(goals[1:]), pref_speed=PREF_SPEED, radius=radius, category="random", suite=SUITE,
+        ped_goals=np.array(goals[1:]), pref_speed=PREF_SPEED, radius=radius, category="random", suite=suite,
         index=index, seed=seed, meta={"human_num": human_num})
