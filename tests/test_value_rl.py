@@ -1,4 +1,4 @@
-"""CADRL / LSTM-RL / SARL: rotated state, lookahead, networks, training and the planner (baselines-facts 2)."""
+"""CADRL / LSTM-RL / SARL / RGL: rotated state, lookahead, networks, training and the planner (baselines-facts 2)."""
 
 from __future__ import annotations
 
@@ -159,3 +159,15 @@ def test_planner_rejects_a_checkpoint_of_another_model(tmp_path):
         ValueNetworkPlanner(model="sarl", checkpoint=str(path))
     with pytest.raises(FileNotFoundError, match="train"):
         ValueNetworkPlanner(model="sarl", checkpoint=str(tmp_path / "missing.pt"))
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_shipped_checkpoint_drives_random_crowd_episodes(model):
+    """Every shipped value network loads by name and reaches the goal in most of four test scenes."""
+    from baselines.value_rl.planner import ValueNetworkPlanner
+    from bench.runner import run_episodes
+
+    planner = ValueNetworkPlanner(model=model)
+    scenes = [get_scene("random_crowd", i) for i in range(4)]
+    outcomes = [log.outcome.value for log, _ in run_episodes(planner, scenes, batch_size=4)]
+    assert outcomes.count("success") >= 3, outcomes

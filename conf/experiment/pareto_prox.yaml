@@ -8,4 +8,4 @@ name: pareto_prox
 hydra:
   sweeper:
     params:
-      +variant: sogudiff_prox_m100,sogudiff_prox_m075,sogudiff_prox_m050,sogudiff_prox_m025,sogudiff_prox_p000,sogudiff_prox_p025,sogudiff_prox_p050,sogudiff_prox_p075,sogudiff_prox_p100,sfm,orca,sicnav,sicnav_nonreactive,sicnav_np,mpc_cvmm
+      +variant: sogudiff_prox_m100,sogudiff_prox_m075,sogudiff_prox_m050,sogudiff_prox_m025,sogudiff_prox_p000,sogudiff_prox_p025,sogudiff_prox_p050,sogudiff_prox_p075,sogudiff_prox_p100,sfm,orca,cadrl,lstm_rl,sarl,rgl,sicnav,sicnav_nonreactive,sicnav_np,mpc_cvmm
