@@ -1,7 +1,7 @@
 # python -m baselines.value_rl.train model=sarl   (CADRL / LSTM-RL / SARL / RGL; baselines-facts 2.4)
 # Writes <out_dir>/log.csv, best.pt (the network shipped), state.pt + replay.npz (resume: rerun the command).
 model: sarl              # cadrl | lstm_rl | sarl | rgl
-optimizer: sgd           # sgd (CrowdNav: momentum 0.9) | adam (RGL: run with il.lr=0.001)
+optimizer: adam          # adam (RGL's choice; every shipped checkpoint) | sgd (CrowdNav's CADRL/LSTM-RL/SARL: momentum 0.9, il.lr 0.01)
 seed: 17
 threads: 1
 out_dir: outputs/value_rl/${model}
@@ -25,7 +25,7 @@ il:                      # imitation of the ORCA robot (CrowdNav: 3000 episodes,
   episodes: 1000
   safety_inflation: 0.15
   epochs: 30
-  lr: 0.01
+  lr: 0.001              # CrowdNav's SGD: 0.01
   batch_size: 100
 rl:                      # deep V-learning (CrowdNav: 10000 episodes, 100 batches each, epsilon over 4000)
   episodes: 3000

@@ -1,8 +1,8 @@
 """Train CADRL, LSTM-RL, SARL or RGL: imitation of the ORCA robot, then deep V-learning (baselines-facts 2.4).
 
-    python -m baselines.value_rl.train model=sarl            # conf/train_value.yaml
-    python -m baselines.value_rl.train model=cadrl rl.episodes=2000 export_to=baselines/value_rl/checkpoints/cadrl.pt
-    python -m baselines.value_rl.train model=rgl optimizer=adam il.lr=0.001   # RGL's optimiser
+    python -m baselines.value_rl.train model=sarl            # conf/train_value.yaml (Adam, as shipped)
+    python -m baselines.value_rl.train model=cadrl export_to=baselines/value_rl/checkpoints/cadrl.pt
+    python -m baselines.value_rl.train model=sarl optimizer=sgd il.lr=0.01   # CrowdNav's optimiser
 
 Scenes: the ``random_crowd`` distribution (1-10 pedestrians in a 15 m square,
 :func:`envs.scenarios.random_crowd.scene_from_seed`) with training seeds
@@ -13,7 +13,7 @@ comparison set's 1010-1509.  Pedestrians ignore the robot, as in the benchmark.
    (:class:`baselines.orca_planner.OrcaPlanner`, 0.15 m safety inflation: CrowdNav's
    invisible-robot demonstrations); timeouts are dropped; each state's target is its
    discounted return ``sum_t gamma_bar^(t-i) r_t`` (:func:`.state.discounted_returns`); MSE,
-   SGD with momentum 0.9 (``optimizer=adam``: RGL's Adam).
+   Adam (RGL's choice; ``optimizer=sgd``: CrowdNav's SGD with momentum 0.9).
 2. Deep V-learning: per episode, run the epsilon-greedy lookahead policy (epsilon decays
    linearly from ``epsilon_start`` to ``epsilon_end`` over ``epsilon_decay`` episodes), push
    each state with the target ``r_t + gamma_bar V_target(s_{t+1})`` (``r_t`` alone at a
