@@ -13,7 +13,7 @@ One-step lookahead (baselines-facts 2.3, with ``query_env = false``): each discr
 action is applied to the robot with the environment's own limits
 (:func:`envs.robot.enforce_limits`: speed, turn rate and both accelerations) and
 unicycle update; the pedestrians move at their observed velocity; the reward of the
-step is CrowdNav's (:class:`envs.crowd_env.RewardConfig`) from the swept clearance
+step is CrowdNav's (:class:`CrowdNavReward`) from the swept clearance
 (:func:`envs.geometry.swept_min_distance`) and the goal test, exactly as
 :class:`envs.simulator.CrowdSim` computes them.
 """
