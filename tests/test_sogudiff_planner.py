@@ -157,6 +157,51 @@ def test_evasive_stop_projects_a_braking_reference_after_a_rejection(planner, mo
         assert v == pytest.approx(max(0.0, obs.robot[3] - 0.375))
 
 
+@pytest.mark.parametrize("escape_found", [True, False])
+def test_escape_fallback_after_a_rejection(planner, monkeypatch, escape_found):
+    """escape_headings = H: a rejected step asks choose_escape (with the rejected result and H) and follows
+    its plan if it returns one (counted as "escape"), else the controlled stop as before."""
+    import dataclasses
+
+    import planners.sogudiff.escape as escape_mod
+    from bench.runner import scene_info
+    from envs.simulator import CrowdSim, SimConfig
+
+    scene = get_scene("geometric_100", 50)
+    sim = CrowdSim(scene, SimConfig())
+    planner.reset(scene_info(scene, SimConfig(), 0, "escape"))
+    obs = sim.observation()
+    real_solve = planner.projection.solve
+    calls = []
+
+    def solve(ref, *args, **kwargs):  # every projection rejected
+        return dataclasses.replace(real_solve(ref, *args, **kwargs), accepted=False, reason="test")
+
+    def fake_choose(projection, rejected, v0, w0, peds, cells, num_headings):
+        calls.append((rejected.reason, num_headings))
+        return dataclasses.replace(rejected, accepted=True, reason="escape") if escape_found else None
+
+    monkeypatch.setattr(planner.projection, "solve", solve)
+    monkeypatch.setattr(escape_mod, "choose_escape", fake_choose)
+    monkeypatch.setattr(planner, "escape_headings", 6)
+    v, w = planner.act(obs)
+    info = planner.step_info()
+    assert calls == [("test", 6)]
+    assert info["projection_rejected"] == 1.0
+    assert info["escape"] == float(escape_found) and info["stopped"] == float(not escape_found)
+    if not escape_found:
+        assert v == pytest.approx(max(0.0, obs.robot[3] - 0.375))
+    monkeypatch.setattr(planner, "escape_headings", 0)  # off: choose_escape is not asked
+    planner.act(obs)
+    assert len(calls) == 1
+
+
+def test_escape_headings_is_validated():
+    for bad in (-1, 2.5, True):
+        with pytest.raises(ValueError, match="escape_headings"):
+            SoGuDiffPlanner(escape_headings=bad)
+
+
 def test_braking_reference_known_values():
     from planners.sogudiff.projection import ProjectionConfig, braking_reference
 

@@ -17,7 +17,10 @@ One control step (paper Sec. IV-B/IV-C, sogudiff-facts 5-6), per episode:
    (0 by default, the paper's rule) up to k further candidates, in the selector's
    order, are projected before stopping; with ``evasive_stop`` (off by default) the
    braking reference of :func:`~planners.sogudiff.projection.braking_reference` is projected
-   next and followed if accepted, so that the clearance constraints can steer the stop;
+   next and followed if accepted, so that the clearance constraints can steer the stop; with
+   ``escape_headings = H`` (0 by default) a fan of H escape references is projected last and the
+   plan that keeps farthest from the predicted obstacles is followed where it beats standing
+   (:mod:`planners.sogudiff.escape`);
 5. the (v, omega) of the projected state at t = 0.25 s within the robot's limits.
 
 ``act_batch`` samples the candidates of all episodes in one model call (with ``backend = bf16``,
@@ -117,7 +120,7 @@ class SoGuDiffPlanner(Planner):
                  scene_weight: float = 1.0, guidance_mode: str = "per_axis", normalize_weights: bool = True,
                  num_samples: int = 5, ddim_steps: int = 20, use_projection: bool = True, threads: int = 2,
                  backend: str = "fused", seed: int = 0, projection: Optional[dict] = None,
-                 retry_candidates: int = 0, evasive_stop: bool = False):
+                 retry_candidates: int = 0, evasive_stop: bool = False, escape_headings: int = 0):
         from planners.sogudiff.projection import FeasibilityProjection, ProjectionConfig
         from planners.sogudiff.runtime import GuidedSampler
 
@@ -128,6 +131,10 @@ class SoGuDiffPlanner(Planner):
                              f"controlled stop at the first rejected projection)")
         self.retry_candidates = int(retry_candidates)
         self.evasive_stop = bool(evasive_stop)
+        if isinstance(escape_headings, bool) or int(escape_headings) != escape_headings or escape_headings < 0:
+            raise ValueError(f"escape_headings = {escape_headings!r}; allowed: an integer >= 0 (0 = no escape "
+                             f"fallback, the paper's controlled stop)")
+        self.escape_headings = int(escape_headings)
         path = resolve_checkpoint(checkpoint)
         self.checkpoint = path
         self.fingerprint = file_fingerprint(path)
@@ -216,6 +223,7 @@ class SoGuDiffPlanner(Planner):
     def _finish_step(self, b: int, obs: Observation, st: "_EpisodeState", candidates, sample_error: str,
                      t_sample: float) -> tuple[float, float]:
         """Selector -> projection -> (v, omega) for episode ``b`` of a batch (Sec. IV-B, IV-C); never raises."""
+        from planners.sogudiff.escape import choose_escape
         from planners.sogudiff.projection import (braking_reference, controlled_stop, extract_action,
                                                   nearest_static_cells, projected_command)
         from planners.sogudiff.selector import select
@@ -223,7 +231,7 @@ class SoGuDiffPlanner(Planner):
         v_prev, w_prev = float(obs.robot[3]), float(obs.robot[4])
         info = {"sample_ms": 1e3 * t_sample, "select_ms": 0.0, "project_ms": 0.0, "stopped": 0.0,
                 "projection_rejected": 0.0, "projection_retries": 0.0, "model_fault": 0.0,
-                "evasive_stop": 0.0}
+                "evasive_stop": 0.0, "escape": 0.0}
         action = None
         try:
             if candidates is None:
@@ -255,6 +263,12 @@ class SoGuDiffPlanner(Planner):
                     if stop.accepted:  # brake along a path that keeps the clearance instead of straight ahead
                         res = stop
                         info["evasive_stop"] = 1.0
+                        info["projection_rejected"] = 1.0
+                if not res.accepted and self.escape_headings:
+                    esc = choose_escape(self.projection, res, v_prev, w_prev, peds, cells, self.escape_headings)
+                    if esc is not None:  # leave the obstacles' predicted paths instead of standing in them
+                        res = esc
+                        info["escape"] = 1.0
                         info["projection_rejected"] = 1.0
                 info["project_ms"] = 1e3 * (time.perf_counter() - t2)
                 v_cmd, w_cmd, was_stopped = projected_command(res, v_prev, w_prev, dt_env=self._dt)
