@@ -5,6 +5,7 @@
     python -m bench.perf joblib       # SFM + ORCA multirun: basic launcher vs joblib on 2 processes
     python -m bench.perf sogudiff     # one SoGuDiff planning step, per stage; act_batch vs act
     python -m bench.perf value        # CADRL / LSTM-RL / SARL / RGL: one lookahead step; act_batch vs act
+    python -m bench.perf escape       # SoGuDiff escape fallback (8 escape projections) vs one projection
     python -m bench.perf all
 
 Each figure is a median over repeats; ratios compare against a baseline measured
@@ -277,8 +278,42 @@ def bench_value(num_scenes: int = 8, steps: int = 20, batch: int = 32) -> None:
                 ["model", "act median ms", "act p90 ms", "act_batch per episode-step ms", "ratio"], rows)
 
 
+def bench_escape(calls: int = 40, headings: int = 8, seed: int = 0) -> None:
+    """The escape fallback (planners.sogudiff.escape) against one candidate projection, on the perf problems of
+    ``planners.sogudiff.projection_perf`` (all 30 slots) with the nearest pedestrian moved 1.0-1.3 m ahead and
+    walking at the robot at 0.6-1.0 m/s, so that the controlled stop loses the clearance and the whole fan of
+    ``headings`` escape projections runs.  Medians; the ratio is per problem, paired."""
+    from planners.sogudiff.escape import choose_escape
+    from planners.sogudiff.projection import FeasibilityProjection
+    from planners.sogudiff.projection_perf import make_problem
+
+    rng = np.random.default_rng(seed)
+    projection = FeasibilityProjection()
+    problems = []
+    for _ in range(calls):
+        ref, v0, w0, peds, cells = make_problem(rng)
+        peds[0] = [rng.uniform(1.0, 1.3), rng.uniform(-0.2, 0.2), -rng.uniform(0.6, 1.0), 0.0]
+        problems.append((ref, v0, w0, peds, cells))
+    t_one, t_esc, found = [], [], 0
+    for i, (ref, v0, w0, peds, cells) in enumerate(problems):
+        t0 = time.perf_counter()
+        res = projection.solve(ref, v0, w0, peds, cells)
+        t1 = time.perf_counter()
+        esc = choose_escape(projection, res, v0, w0, peds, cells, headings)
+        t2 = time.perf_counter()
+        if i >= 3:  # warm-up (numba)
+            t_one.append(t1 - t0)
+            t_esc.append(t2 - t1)
+            found += esc is not None
+    ratio = statistics.median(e / o for o, e in zip(t_one, t_esc))
+    print_table(f"Escape fallback, {headings} headings ({len(t_one)} problems, 30 obstacle slots)",
+                ["one projection ms", "escape step ms", "median paired ratio", "escape plan found"],
+                [[1e3 * statistics.median(t_one), 1e3 * statistics.median(t_esc), f"{ratio:.1f}",
+                  f"{found}/{len(t_one)}"]])
+
+
 SECTIONS = {"env": bench_env, "overhead": bench_overhead, "joblib": bench_joblib, "sogudiff": bench_sogudiff,
-            "value": bench_value}
+            "value": bench_value, "escape": bench_escape}
 
 
 def main(argv=None) -> None:

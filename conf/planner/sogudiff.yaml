@@ -16,3 +16,7 @@ retry_candidates: 0        # after a rejected projection, project up to this man
 # evasive_stop (default false, the paper): after a rejected projection, project a braking reference and follow it
 # if accepted, before the controlled stop; set it with +planner.evasive_stop=true (kept out of this file so that
 # the config hashes of the shipped result directories stay valid)
+# escape_headings (default 0, the paper): after a rejected projection, where standing would come within the
+# clearance of a predicted obstacle, project this many escape references (a fan of headings) and follow the plan
+# that keeps farthest away (planners/sogudiff/escape.py); set it with +planner.escape_headings=8 (kept out of
+# this file for the same reason)
