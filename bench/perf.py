@@ -6,6 +6,7 @@
     python -m bench.perf sogudiff     # one SoGuDiff planning step, per stage; act_batch vs act
     python -m bench.perf value        # CADRL / LSTM-RL / SARL / RGL: one lookahead step; act_batch vs act
     python -m bench.perf escape       # SoGuDiff escape fallback (8 escape projections) vs one projection
+    python -m bench.perf scenes       # training-scene generation and the report's bootstrap aggregation
     python -m bench.perf all
 
 Each figure is a median over repeats; ratios compare against a baseline measured
@@ -312,8 +313,37 @@ def bench_escape(calls: int = 40, headings: int = 8, seed: int = 0) -> None:
                   f"{found}/{len(t_one)}"]])
 
 
+def bench_scenes(num_scenes: int = 100, first: int = 5000) -> None:
+    """Generation time of ``training`` scenes (the demonstration generator draws one per episode) and the
+    report's aggregation (10,000 scene-bootstrap resamples over 500 episodes), both once per process."""
+    import pandas as pd
+
+    from bench import metrics as M
+    from envs.scenarios import get_scene
+
+    get_scene("training", first - 1)  # warm-up
+    t0 = time.perf_counter()
+    for i in range(first, first + num_scenes):
+        get_scene("training", i)
+    per_scene = (time.perf_counter() - t0) / num_scenes
+    rng = np.random.default_rng(0)
+    n = 500
+    df = pd.DataFrame({c: np.zeros(n) for c in M.METRIC_COLUMNS})
+    df["success"] = (rng.random(n) < 0.9).astype(float)
+    df["mean_d"] = rng.random(n)
+    df.insert(0, "index", np.arange(n))
+    df.insert(0, "suite", "s")
+    df["planner_label"] = "a"
+    t0 = time.perf_counter()
+    M.aggregate(df, ["planner_label"], n_boot=10000)
+    t_agg = time.perf_counter() - t0
+    print_table("Scene generation and aggregation",
+                ["training scene ms", "limit ms", "aggregate 500 rows x 10,000 resamples s", "limit s"],
+                [[1e3 * per_scene, "<= 20", t_agg, "<= 5"]])
+
+
 SECTIONS = {"env": bench_env, "overhead": bench_overhead, "joblib": bench_joblib, "sogudiff": bench_sogudiff,
-            "value": bench_value, "escape": bench_escape}
+            "value": bench_value, "escape": bench_escape, "scenes": bench_scenes}
 
 
 def main(argv=None) -> None:

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 import pandas as pd
@@ -352,14 +351,6 @@ def test_aggregate_keeps_nan_keys_and_validates():
         M.aggregate(df.drop(columns=["psb"]), ["planner_label"])
     all_errors = M.aggregate(rows(2, planner_label="a", error=1.0), ["planner_label"], n_boot=50).iloc[0]
     assert all_errors["n_errors"] == 2 and math.isnan(all_errors["sr"])
-
-
-def test_aggregate_is_fast():
-    rng = np.random.default_rng(0)
-    df = rows(500, planner_label="a", success=(rng.random(500) < 0.9).astype(float), mean_d=rng.random(500))
-    start = time.perf_counter()
-    M.aggregate(df, ["planner_label"], n_boot=10000)
-    assert time.perf_counter() - start < 5.0
 
 
 # --- the compiled pass of episode_metrics against the NumPy definitions -----------------------

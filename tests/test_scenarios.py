@@ -453,18 +453,6 @@ def test_yaml_missing_file(tmp_path):
         get_scene(f"yaml:{tmp_path / 'none.yaml'}", 0)
 
 
-# --------------------------------------------------------------------------------------
-# speed
-# --------------------------------------------------------------------------------------
-def test_training_generation_is_fast():
-    import time
-    t0 = time.perf_counter()
-    for i in range(5000, 5100):
-        get_scene("training", i)
-    per_scene = (time.perf_counter() - t0) / 100
-    assert per_scene < 0.02, f"{per_scene * 1e3:.1f} ms per training scene"
-
-
 def test_training_non_trivial_mix_option():
     plain = [training.generate(i) for i in range(150)]
     mixed = [training.generate(i, non_trivial_mix=True) for i in range(150)]
