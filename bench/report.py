@@ -373,6 +373,8 @@ def pareto_plot(df: pd.DataFrame, path, x: str = "ttg", y: str = "psi", sweep_ke
     fig = _new_figure()
     ax = fig.add_subplot(1, 1, 1)
     cmap = [f"C{i}" for i in range(10)]
+    markers = ("o", "^", "D", "v")  # the 11th fixed planner on reuses a colour with another marker
+    sweep_colors = ("k", "0.45", "C3", "C0")  # curves in black / grey first, apart from the points
     k = 0
 
     def whiskers(rows):
@@ -384,16 +386,18 @@ def pareto_plot(df: pd.DataFrame, path, x: str = "ttg", y: str = "psi", sweep_ke
         if not (np.isfinite(row[x]) and np.isfinite(row[y])):
             continue
         xe, ye = whiskers(agg.loc[[row.name]])
-        ax.errorbar([row[x]], [row[y]], xerr=xe, yerr=ye, fmt="o", color=cmap[k % 10], capsize=3,
-                    label=str(row["planner_label"]))
+        ax.errorbar([row[x]], [row[y]], xerr=xe, yerr=ye, fmt=markers[(k // 10) % len(markers)],
+                    color=cmap[k % 10], capsize=3, label=str(row["planner_label"]))
         k += 1
+    n_sweeps = 0
     for planner, rows in agg[on_sweep].groupby("planner", sort=True):
         rows = rows.sort_values(sweep_key)
         rows = rows[np.isfinite(rows[x]) & np.isfinite(rows[y])]
         if rows.empty:
             continue
         xe, ye = whiskers(rows)
-        color = cmap[k % 10]
+        color = sweep_colors[n_sweeps % len(sweep_colors)]
+        n_sweeps += 1
         ax.errorbar(rows[x], rows[y], xerr=xe, yerr=ye, fmt="-s", color=color, capsize=3,
                     label=f"{planner} ({KEY_DISPLAY[sweep_key]} sweep)")
         for _, r in rows.iterrows():
