@@ -2,16 +2,16 @@
 
 The paper's rule (Sec. IV-C, facts 6.4) answers a rejected projection with the controlled stop.  A
 robot that stands in the path of a pedestrian who does not see it (our pedestrians ignore the
-robot, as in CrowdNav) is then walked into: that is how the remaining collisions of the style tables
-happen (a group walking abreast at the robot, README "Table II on the whole geometric suite").  With
-``SoGuDiffPlanner(escape_headings=H)`` such a step projects ``H`` escape references through the same
-OCP of eq. (3), but only where standing would not keep the clearance (:func:`stop_rollout` comes
-closer than the 0.65 m of facts 6.1 to a predicted obstacle): straight lines from the robot at the ego-frame headings of :func:`fan_headings`,
-accelerating from the carried-over speed at the largest acceleration (:func:`escape_references`).
-:func:`choose_escape` then keeps the plan with the largest predicted separation
-(:func:`min_separation`, the constant-velocity obstacle tracks of facts 6.1): an accepted escape if
-there is one, otherwise the least-penetrating solution only where it keeps clear of the obstacles by a
-margin more than the controlled stop would (:func:`stop_rollout`); if neither, the controlled stop.
+robot, as in CrowdNav) is then walked into: that is how most collisions of the style tables happen
+(a group walking abreast at the robot, README "Table II on the whole geometric suite").  With
+``SoGuDiffPlanner(escape_headings=H)`` such a step, where standing would not keep the clearance
+(:func:`stop_rollout` comes closer than the 0.65 m of facts 6.1 to a predicted obstacle), projects
+``H`` escape references through the same OCP of eq. (3): straight lines from the robot at the
+ego-frame headings of :func:`fan_headings`, accelerating from the carried-over speed at the largest
+acceleration (:func:`escape_references`).  :func:`choose_escape` then keeps the plan with the largest
+predicted separation (:func:`min_separation`, the constant-velocity obstacle tracks of facts 6.1): an
+accepted escape if there is one, otherwise the least-penetrating solution where it keeps a margin more
+separation than the controlled stop would; if neither, the controlled stop.
 """
 
 from __future__ import annotations
