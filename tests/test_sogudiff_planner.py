@@ -17,6 +17,16 @@ def planner():
     return SoGuDiffPlanner(num_samples=3, ddim_steps=5)
 
 
+def start_episode(planner, episode_id):
+    """Reset ``planner`` for ``geometric_100`` scene 50 under ``episode_id``; the scene's simulator."""
+    from bench.runner import scene_info
+    from envs.simulator import CrowdSim, SimConfig
+
+    scene = get_scene("geometric_100", 50)
+    planner.reset(scene_info(scene, SimConfig(), 0, episode_id))
+    return CrowdSim(scene, SimConfig())
+
+
 def test_drives_episodes_in_lockstep_within_limits(planner):
     scenes = [get_scene("geometric_100", i) for i in (0, 40)]
     results = list(run_episodes(planner, scenes, batch_size=2))
@@ -41,12 +51,7 @@ def test_style_can_change_mid_episode_and_is_validated(planner):
 
 
 def test_model_fault_gives_controlled_stop(planner, monkeypatch):
-    from bench.runner import scene_info
-    from envs.simulator import CrowdSim, SimConfig
-
-    scene = get_scene("geometric_100", 50)
-    sim = CrowdSim(scene, SimConfig())
-    planner.reset(scene_info(scene, SimConfig(), 0, "fault"))
+    sim = start_episode(planner, "fault")
     monkeypatch.setattr(planner.sampler, "sample", lambda *a, **k: np.full((1, 3, 32, 2), np.nan))
     obs = sim.observation()
     v, w = planner.act(obs)
@@ -90,12 +95,7 @@ def test_rejected_projection_retries_other_candidates(planner, monkeypatch, retr
     """retry_candidates = k projects up to k further candidates (selector order) before a controlled stop."""
     import dataclasses
 
-    from bench.runner import scene_info
-    from envs.simulator import CrowdSim, SimConfig
-
-    scene = get_scene("geometric_100", 50)
-    sim = CrowdSim(scene, SimConfig())
-    planner.reset(scene_info(scene, SimConfig(), 0, "retry"))
+    sim = start_episode(planner, "retry")
     real_solve = planner.projection.solve
     refs = []
 
@@ -128,13 +128,9 @@ def test_evasive_stop_projects_a_braking_reference_after_a_rejection(planner, mo
     if accepted, followed instead of the controlled stop; otherwise the controlled stop as before."""
     import dataclasses
 
-    from bench.runner import scene_info
-    from envs.simulator import CrowdSim, SimConfig
     from planners.sogudiff.projection import braking_reference
 
-    scene = get_scene("geometric_100", 50)
-    sim = CrowdSim(scene, SimConfig())
-    planner.reset(scene_info(scene, SimConfig(), 0, "evasive"))
+    sim = start_episode(planner, "evasive")
     obs = sim.observation()
     real_solve = planner.projection.solve
     refs = []
@@ -164,12 +160,8 @@ def test_escape_fallback_after_a_rejection(planner, monkeypatch, escape_found):
     import dataclasses
 
     import planners.sogudiff.escape as escape_mod
-    from bench.runner import scene_info
-    from envs.simulator import CrowdSim, SimConfig
 
-    scene = get_scene("geometric_100", 50)
-    sim = CrowdSim(scene, SimConfig())
-    planner.reset(scene_info(scene, SimConfig(), 0, "escape"))
+    sim = start_episode(planner, "escape")
     obs = sim.observation()
     real_solve = planner.projection.solve
     calls = []
