@@ -64,14 +64,22 @@ def min_separation(states: np.ndarray, pedestrians_ego, static_cells_ego,
     """Smallest centre distance (m) between the robot positions of ``states [N+1, >= 2]`` at nodes
     1..N and the obstacle slots of facts 6.1 (the nearest pedestrians at constant velocity, the nearest
     static cells) at the same times; ``inf`` without obstacles."""
+    return _separation(states, _used_tracks(pedestrians_ego, static_cells_ego, config), config)
+
+
+def _used_tracks(pedestrians_ego, static_cells_ego, config: ProjectionConfig) -> np.ndarray:
+    """The occupied obstacle slots' centres ``[N+1, S', 2]`` of :func:`obstacle_tracks`."""
     obs, rad = obstacle_tracks(pedestrians_ego, static_cells_ego, config)
-    used = rad > 0
-    if not used.any():
+    return obs[:, rad > 0]
+
+
+def _separation(states: np.ndarray, tracks: np.ndarray, config: ProjectionConfig) -> float:
+    if tracks.shape[1] == 0:
         return math.inf
     X = np.asarray(states, dtype=np.float64)
     if X.ndim != 2 or X.shape[0] != config.num_nodes or X.shape[1] < 2:
         raise ValueError(f"min_separation: states must have shape [{config.num_nodes}, >= 2], got {X.shape}")
-    d = np.hypot(X[1:, None, 0] - obs[1:, used, 0], X[1:, None, 1] - obs[1:, used, 1])
+    d = np.hypot(X[1:, None, 0] - tracks[1:, :, 0], X[1:, None, 1] - tracks[1:, :, 1])
     return float(d.min())
 
 
@@ -104,7 +112,8 @@ def choose_escape(projection: FeasibilityProjection, rejected: Optional[Projecti
     ``"escape"``) so that its action is extracted.
     """
     cfg = projection.config
-    stop_sep = min_separation(stop_rollout(v0, w0, cfg), pedestrians_ego, static_cells_ego, cfg)
+    tracks = _used_tracks(pedestrians_ego, static_cells_ego, cfg)  # shared by every contender below
+    stop_sep = _separation(stop_rollout(v0, w0, cfg), tracks, cfg)
     if stop_sep >= cfg.clearance:
         return None
     contenders = [] if rejected is None else [rejected]
@@ -114,7 +123,7 @@ def choose_escape(projection: FeasibilityProjection, rejected: Optional[Projecti
               if not r.reason.startswith("solver_status") and r.reason != "non_finite"]
     if not usable:
         return None
-    sep = [min_separation(r.states, pedestrians_ego, static_cells_ego, cfg) for r in usable]
+    sep = [_separation(r.states, tracks, cfg) for r in usable]
     accepted = [i for i, r in enumerate(usable) if r.accepted]
     if accepted:
         return usable[max(accepted, key=lambda i: sep[i])]
