@@ -131,7 +131,9 @@ def bench_joblib(planners: tuple[str, ...] = ("sfm", "orca"), suite: str = "rand
     parts (``suite.parts``).  Wall time of the whole command, start-up included; ``repeats`` interleaved
     pairs, the median of the paired ratios against the target <= 0.60.  The same two commands on 2
     episodes per job give the fixed cost (interpreter and Hydra start-up, config composition, worker
-    start, imports and compiled-kernel loading) that the work itself does not amortise."""
+    start, imports and compiled-kernel loading) that the work itself does not amortise; the floor is the
+    ratio a launcher would reach with no cost of its own (the basic launcher's fixed cost, then the work
+    split perfectly over 2 processes)."""
     import os
     import subprocess
     import sys
@@ -160,9 +162,11 @@ def bench_joblib(planners: tuple[str, ...] = ("sfm", "orca"), suite: str = "rand
     print_table(f"Hydra multirun of {', '.join(planners)} on {suite} ({parts} parts each; median of {repeats} "
                 f"interleaved pairs)",
                 ["basic launcher s", "joblib, 2 processes s", "median paired ratio", "target",
-                 "fixed cost basic / joblib s (2 episodes per job)", "ratio of the work alone"],
+                 "fixed cost basic / joblib s (2 episodes per job)", "ratio of the work alone",
+                 "floor: basic's fixed cost + half the work"],
                 [[med(seq), med(par), f"{paired:.3f}", "<= 0.60", f"{med(fseq):.2f} / {med(fpar):.2f}",
-                  f"{(med(par) - med(fpar)) / (med(seq) - med(fseq)):.3f}"]])
+                  f"{(med(par) - med(fpar)) / (med(seq) - med(fseq)):.3f}",
+                  f"{(med(fseq) + (med(seq) - med(fseq)) / 2) / med(seq):.3f}"]])
 
 
 def bench_sogudiff(num_scenes: int = 8, steps: int = 20) -> None:

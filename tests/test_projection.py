@@ -130,6 +130,22 @@ def test_boxed_in_robot_is_rejected_and_stops(proj):
         extract_action(res, 0.6, 0.5)
 
 
+def test_stricter_penetration_limit_only_changes_the_acceptance(proj):
+    """``max_penetration`` is the acceptance threshold (facts 6.4), not part of the OCP: a fast oncoming
+    pedestrian leaves a plan 0.05-0.1 m inside the clearance, passed at the paper's 0.1 m and rejected at
+    0.05 m, with the same solution."""
+    ref = line(0.8)
+    ped = np.array([[2.2, 0.2, -1.5, 0.0]])
+    paper = proj.solve(ref, 0.8, 0.0, ped)
+    strict = FeasibilityProjection(ProjectionConfig(max_penetration=0.05)).solve(ref, 0.8, 0.0, ped)
+    assert 0.05 < paper.max_penetration < 0.1  # the premise of the case
+    assert paper.accepted and paper.reason == "ok"
+    assert not strict.accepted and strict.reason == "penetration"
+    np.testing.assert_allclose(strict.states, paper.states, atol=1e-9)
+    with pytest.raises(ValueError, match="max_penetration"):
+        ProjectionConfig(max_penetration=-0.05)
+
+
 def test_unreachable_reference_is_rejected_by_deviation(proj):
     res = proj.solve(line(5.0), 0.5, 0.0)  # 7.75 m in 1.55 s, the robot covers at most 1.55 m
     assert not res.accepted and res.reason == "deviation"
