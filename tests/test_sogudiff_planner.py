@@ -194,6 +194,24 @@ def test_escape_headings_is_validated():
             SoGuDiffPlanner(escape_headings=bad)
 
 
+def test_deploy_config_is_the_paper_planner_with_both_safety_options():
+    """``planner=sogudiff_deploy`` = ``planner=sogudiff`` + escape fallback + the 0.05 m acceptance, so its
+    config hash equals the override form's (the shipped ``*_escape8_pen005`` result directories)."""
+    from hydra import compose, initialize
+    from hydra.utils import instantiate
+    from omegaconf import OmegaConf
+
+    with initialize(version_base="1.3", config_path="../conf"):
+        deploy = compose(config_name="evaluate", overrides=["planner=sogudiff_deploy"]).planner
+        paper = compose(config_name="evaluate", overrides=["planner=sogudiff", "+planner.escape_headings=8",
+                                                           "+planner.projection.max_penetration=0.05"]).planner
+    assert OmegaConf.to_yaml(deploy) == OmegaConf.to_yaml(paper)
+    built = instantiate(deploy, _convert_="all", num_samples=3, ddim_steps=5)
+    assert built.escape_headings == 8
+    assert built.projection.config.max_penetration == 0.05
+    assert built.projection.config.clearance == 0.65  # everything else is the paper's
+
+
 def test_braking_reference_known_values():
     from planners.sogudiff.projection import ProjectionConfig, braking_reference
 
