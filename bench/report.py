@@ -345,6 +345,14 @@ def _save(fig, path) -> list[Path]:
     return out
 
 
+def sweep_label(planner: str, rows: pd.DataFrame, sweep_key: str) -> str:
+    """Legend entry of one planner's points on the sweep axis: "<planner> (<axis> sweep)" for a curve of
+    two or more style values, the row's own label for a single point (e.g. the neutral row of Table I)."""
+    if rows[sweep_key].nunique() >= 2:
+        return f"{planner} ({KEY_DISPLAY[sweep_key]} sweep)"
+    return str(rows["planner_label"].iloc[0])
+
+
 def pareto_plot(df: pd.DataFrame, path, x: str = "ttg", y: str = "psi", sweep_key: str = "style_prox",
                 suite: Optional[str] = None, n_boot: int = 10000, seed: int = 0) -> list[Path]:
     """Efficiency vs. social compliance (default TTG vs. PSI), written as ``path``.png and .pdf.
@@ -399,7 +407,7 @@ def pareto_plot(df: pd.DataFrame, path, x: str = "ttg", y: str = "psi", sweep_ke
         color = sweep_colors[n_sweeps % len(sweep_colors)]
         n_sweeps += 1
         ax.errorbar(rows[x], rows[y], xerr=xe, yerr=ye, fmt="-s", color=color, capsize=3,
-                    label=f"{planner} ({KEY_DISPLAY[sweep_key]} sweep)")
+                    label=sweep_label(planner, rows, sweep_key))
         for _, r in rows.iterrows():
             ax.annotate(_fmt_key(sweep_key, r[sweep_key]), (r[x], r[y]), textcoords="offset points",
                         xytext=(4, 4), fontsize=7, color=color)

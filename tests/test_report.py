@@ -207,6 +207,12 @@ def test_pareto_plot_and_trajectory_plot(results, tmp_path):
     assert R.trajectory_distribution_plot(df, tmp_path / "u", "geometric", 5) == []
 
 
+def test_sweep_legend_names_a_curve_but_not_a_single_point():
+    rows = pd.DataFrame({"planner_label": ["sogudiff (prox=-1)", "sogudiff"], "style_prox": [-1.0, 0.0]})
+    assert R.sweep_label("sogudiff", rows, "style_prox") == "sogudiff (prox sweep)"
+    assert R.sweep_label("sogudiff", rows.iloc[[1]], "style_prox") == "sogudiff"
+
+
 def test_latex_escapes_labels():
     table = pd.DataFrame({"planner_label": ["a_b & c"], "sr": [50.0], "sr_lo": [40.0], "sr_hi": [60.0]})
     tex = R.to_latex(table, best={})

@@ -1,0 +1,2 @@
+- +variant=cadrl
+- experiment=table1

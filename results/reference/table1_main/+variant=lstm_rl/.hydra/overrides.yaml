@@ -1,0 +1,2 @@
+- +variant=lstm_rl
+- experiment=table1

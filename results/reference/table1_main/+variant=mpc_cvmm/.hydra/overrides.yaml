@@ -1,0 +1,2 @@
+- +variant=mpc_cvmm
+- experiment=table1

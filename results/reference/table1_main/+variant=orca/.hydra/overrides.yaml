@@ -1,0 +1,2 @@
+- +variant=orca
+- experiment=table1

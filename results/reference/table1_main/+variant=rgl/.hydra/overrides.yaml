@@ -1,0 +1,2 @@
+- +variant=rgl
+- experiment=table1

@@ -1,0 +1,2 @@
+- +variant=sarl
+- experiment=table1

@@ -1,0 +1,2 @@
+- +variant=sfm
+- experiment=table1

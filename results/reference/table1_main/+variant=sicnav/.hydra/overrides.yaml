@@ -1,0 +1,2 @@
+- +variant=sicnav
+- experiment=table1

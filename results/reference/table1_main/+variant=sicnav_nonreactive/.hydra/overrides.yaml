@@ -1,0 +1,2 @@
+- +variant=sicnav_nonreactive
+- experiment=table1

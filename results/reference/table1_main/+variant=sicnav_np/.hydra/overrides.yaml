@@ -1,0 +1,2 @@
+- +variant=sicnav_np
+- experiment=table1

@@ -1,0 +1,2 @@
+- +variant=sogudiff
+- experiment=table1
