@@ -236,12 +236,25 @@ def summary_line(df: pd.DataFrame, label: str, suite: str, output_dir, n_new: in
             f"TTG {ttg:.2f}s -> {output_dir}")
 
 
+def skip_final_collection() -> None:
+    """Freeze the garbage collector when this process exits, so that the interpreter's last full
+    collection (0.2 s with numba, pandas and the kernels loaded) is skipped; objects are still freed
+    by reference counting, atexit handlers and file flushes still run.  Registered by the parent and
+    by every job, so that joblib's worker processes, which the parent waits for, exit fast too."""
+    import atexit
+    import gc
+
+    atexit.unregister(gc.freeze)
+    atexit.register(gc.freeze)
+
+
 def _hydra_main():
     import hydra
     from hydra.core.hydra_config import HydraConfig
 
     @hydra.main(version_base="1.3", config_path="../conf", config_name="evaluate")
     def app(cfg: DictConfig):
+        skip_final_collection()
         evaluate(cfg, HydraConfig.get().runtime.output_dir)
 
     return app
@@ -249,6 +262,7 @@ def _hydra_main():
 
 def main():
     os.environ.setdefault("HYDRA_FULL_ERROR", "0")
+    skip_final_collection()
     _hydra_main()()
 
 

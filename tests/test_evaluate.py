@@ -204,3 +204,22 @@ def test_smoke_experiment_runs_every_planner(tmp_path):
     assert out.returncode == 0, out.stderr[-3000:]
     df = pd.concat([pd.read_parquet(f) for f in sweep.rglob("episodes.parquet")])
     assert len(df) == 13 and (df["outcome"] != "error").all()
+
+
+def test_skip_final_collection_freezes_once_at_exit_and_keeps_flushing(tmp_path):
+    """Called by the parent and every job: at exit the collector is frozen (the interpreter's final full
+    collection skipped), not before, and buffered output still reaches its file."""
+    script = textwrap.dedent(f"""
+        import atexit, gc, sys
+        from bench.evaluate import skip_final_collection
+        atexit.register(lambda: print("frozen", gc.get_freeze_count() > 0, flush=True))  # runs last (LIFO)
+        for _ in range(3):
+            skip_final_collection()
+        out = open({str(tmp_path / "late.txt")!r}, "w")
+        out.write("written before exit, never flushed by hand")
+        print("frozen", gc.get_freeze_count() > 0)
+    """)
+    out = subprocess.run([sys.executable, "-c", script], cwd=REPO, capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split("\n")[:2] == ["frozen False", "frozen True"]
+    assert (tmp_path / "late.txt").read_text() == "written before exit, never flushed by hand"
