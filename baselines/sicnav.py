@@ -465,7 +465,7 @@ class SicnavPlanner(Planner):
     def act(self, obs: Observation) -> tuple[float, float]:
         cfg = self.config
         t_start = time.perf_counter()
-        dt, lim, K = self._dt, self._limits, cfg.horizon
+        dt, lim = self._dt, self._limits
         self._robot_radius = float(obs.robot_radius)
         robot = np.asarray(obs.robot, dtype=np.float64)
         goal = np.asarray(obs.goal, dtype=np.float64)
@@ -523,7 +523,7 @@ class SicnavPlanner(Planner):
     def _pack(self, ocp: SicnavOCP, robot, goal, peds, goals, radii, u_ws, pvel_ws, pxy_ws):
         """Parameters and the primal warm start of the NLP."""
         cfg = self.config
-        n, K, dt = peds.shape[0], cfg.horizon, self._dt
+        n, K = peds.shape[0], cfg.horizon
         vals = {"x0": robot[:5], "goal": goal, "r_robot": [self._robot_radius], "ped_r": radii,
                 "ped_p0": peds[:, :2]}
         segs = np.zeros((ocp.S, 5))

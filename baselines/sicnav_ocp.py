@@ -111,8 +111,9 @@ def agent_orca_line_sym(rel_position, rel_velocity, own_velocity, combined_radiu
     Same inputs and definitions (``p = p_B - p_A``, ``v = v_A - v_B``, ``R``, ``tau``,
     ``dt``; ``tau`` and ``dt`` may be numbers or symbols); every branch (cut-off
     circle, left / right leg, overlap with horizon ``dt``) is written with ``if_else``
-    so the result is piecewise differentiable in the positions and velocities.  Inputs are 2-vectors of ``SX``/``MX``/``DM`` (or
-    numpy) and a scalar ``R``; returns ``(point, direction)`` as 2x1 CasADi vectors.
+    so the result is piecewise differentiable in the positions and velocities.  Inputs are
+    2-vectors of ``SX``/``MX``/``DM`` (or numpy) and a scalar ``R``; returns ``(point, direction)``
+    as 2x1 CasADi vectors.
     The overlap case's degenerate ``w = 0`` falls back to ``-p / |p|`` as in the
     numpy reference.
     """
@@ -412,7 +413,7 @@ class SicnavOCP:
                     v = ped_vel[i][k]
                     xi = hxi[j_kk]
                     mu = hmu[j_kk]
-                    lam = [hlam[j_kk * L + l] for l in range(L)]
+                    lam = [hlam[j_kk * L + li] for li in range(L)]
                     pi_k = ped_pos[i][k - 1]
                     vi_k = ped_vel[i][k - 1]
                     others = []
@@ -447,9 +448,9 @@ class SicnavOCP:
                     # stationarity
                     sx = 2 * (v[0] - vpref[0]) + 2 * mu * v[0]
                     sy = 2 * (v[1] - vpref[1]) + 2 * mu * v[1]
-                    for l in range(L):
-                        sx = sx + lam[l] * grad[l][0]
-                        sy = sy + lam[l] * grad[l][1]
+                    for li in range(L):
+                        sx = sx + lam[li] * grad[li][0]
+                        sy = sy + lam[li] * grad[li][1]
                     add(sx, 0.0, 0.0)
                     add(sy, 0.0, 0.0)
                     add(2 * w_xi * xi - ca.sum1(ca.vcat(lam[:H])), 0.0, 0.0)

@@ -201,7 +201,8 @@ def bench_sogudiff(num_scenes: int = 8, steps: int = 20) -> None:
             sim.step(v, w)
     single = 1e3 * statistics.median(totals[5:])
     rows = [["act (one episode)", single, 1e3 * float(np.quantile(totals[5:], 0.9))]]
-    rows += [[k.replace("_ms", ""), statistics.median(v[5:]), float(np.quantile(v[5:], 0.9))] for k, v in stages.items()]
+    rows += [[k.replace("_ms", ""), statistics.median(v[5:]), float(np.quantile(v[5:], 0.9))]
+             for k, v in stages.items()]
     # lockstep: act_batch over B episodes, with the default runtime and (where a C++ compiler exists) the
     # batched bfloat16 one (planner.backend=bf16; its first call per batch size compiles, excluded here)
     backends = ["fused"]

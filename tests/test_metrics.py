@@ -22,7 +22,8 @@ def linear(start, velocity, T, dt=DT):
 
 def make_log(robot_pos, robot_heading=0.0, robot_speed=0.0, peds=(), outcome=Outcome.SUCCESS,
              latency=None, dt=DT) -> EpisodeLog:
-    """An EpisodeLog from a robot path (T+1, 2) and pedestrians given as (positions (T+1, 2), velocity (2,) or (T+1, 2)).
+    """An EpisodeLog from a robot path (T+1, 2) and pedestrians given as
+    (positions (T+1, 2), velocity (2,) or (T+1, 2)).
 
     The robot's heading and speed (scalars or (T+1,) arrays) fill robot_states.
     """
@@ -379,7 +380,8 @@ def test_episode_metrics_kernel_equals_the_numpy_definitions():
     from planners.simple import StraightToGoal
 
     logs = list(_hand_built_logs())
-    scenes = [get_scene("random_crowd", i) for i in range(6)] + [get_scene("geometric_100", i) for i in range(0, 100, 9)]
+    scenes = [get_scene("random_crowd", i) for i in range(6)] + \
+        [get_scene("geometric_100", i) for i in range(0, 100, 9)]
     for planner in (OrcaPlanner(), StraightToGoal()):
         logs += [log for log, _ in run_episodes(planner, scenes)]
     defined = {k: 0 for k in ("mean_d", "psi", "psb", "tcr", "pcr", "gsr")}

@@ -38,7 +38,8 @@ def scene_batch(b=2, seed=0, peds=3, with_map=True) -> dict:
     mask = np.zeros((b, 10), bool)
     mask[:, :peds] = True
     obstacles = np.where(mask[..., None], rng.normal(size=(b, 10, 4)), 0.0).astype(np.float32)
-    return {"start": rng.uniform(0, 1, (b, 2)).astype(np.float32), "goal": rng.uniform(-4, 4, (b, 2)).astype(np.float32),
+    return {"start": rng.uniform(0, 1, (b, 2)).astype(np.float32),
+            "goal": rng.uniform(-4, 4, (b, 2)).astype(np.float32),
             "obstacles": obstacles, "obstacle_mask": mask, "map": (rng.random((b, 50, 50)) > 0.8).astype(np.uint8),
             "has_map": np.full(b, with_map)}
 
@@ -187,11 +188,15 @@ def test_training_schedule_is_cosine_and_q_sample_matches_add_noise():
     abar = torch.as_tensor(alphas_cumprod())
     # cosine schedule: abar_t ~ cos^2(((t+1)/K + s)/(1+s) pi/2) / cos^2(s/(1+s) pi/2), s = 0.008
     k, s_ = 100, 0.008
-    f = lambda t: np.cos(((t / k) + s_) / (1 + s_) * np.pi / 2) ** 2
+
+    def f(t):
+        return np.cos(((t / k) + s_) / (1 + s_) * np.pi / 2) ** 2
+
     assert abs(float(abar[50]) - np.prod([1 - min(1 - f(i + 1) / f(i), 0.999) for i in range(51)])) < 1e-6  # float32
     x0, noise = torch.randn(4, 2, 32), torch.randn(4, 2, 32)
     t = torch.tensor([0, 17, 63, 99])
-    torch.testing.assert_close(q_sample(x0, t, noise, abar.float()), sched.add_noise(x0, noise, t), atol=1e-6, rtol=1e-5)
+    torch.testing.assert_close(q_sample(x0, t, noise, abar.float()), sched.add_noise(x0, noise, t),
+                               atol=1e-6, rtol=1e-5)
 
 
 def test_guided_sampler_equals_a_diffusers_ddim_loop():
@@ -205,8 +210,9 @@ def test_guided_sampler_equals_a_diffusers_ddim_loop():
     sched.set_timesteps(20)
     c = torch_cond(cond)
     for t in sched.timesteps:
-        e = eps(ck.model, x.float(), torch.full((3,), int(t)), {k: v.repeat(3, *[1] * (v.dim() - 1)) for k, v in c.items()},
-                np.zeros((3, 4)), np.ones(3, bool), np.zeros((3, 4), bool))
+        c3 = {k: v.repeat(3, *[1] * (v.dim() - 1)) for k, v in c.items()}
+        e = eps(ck.model, x.float(), torch.full((3,), int(t)), c3, np.zeros((3, 4)), np.ones(3, bool),
+                np.zeros((3, 4), bool))
         x = sched.step(e.double(), t, x, eta=0.0).prev_sample
     np.testing.assert_allclose(out[0], x.numpy().transpose(0, 2, 1), atol=1e-4)
 

@@ -98,7 +98,8 @@ def write_synthetic_dataset(out_dir: Path, scenes=240, styles=5, shards=2, seed=
         np.savez_compressed(out_dir / name, maps=np.asarray(maps, np.uint8),
                             **{k: np.asarray(v, dtype=dtypes.get(k, np.float32)) for k, v in f.items()})
         names.append(name)
-    (out_dir / "manifest.json").write_text(json.dumps({"shards": names, "counts": counts, "generator": {"synthetic": 1}}))
+    manifest = {"shards": names, "counts": counts, "generator": {"synthetic": 1}}
+    (out_dir / "manifest.json").write_text(json.dumps(manifest))
     return out_dir
 
 
@@ -150,7 +151,8 @@ def test_dataset_of_several_folders_keeps_their_scenes_apart(data_dir, tmp_path)
     tail = slice(len(one), None)
     np.testing.assert_array_equal(ids[tail], two.arrays["scene_id"] + SCENE_ID_STRIDE)
     np.testing.assert_array_equal(both.arrays["traj_xy"][tail], two.arrays["traj_xy"])
-    np.testing.assert_array_equal(both.maps[both.arrays["scene_map_index"][tail]], two.maps[two.arrays["scene_map_index"]])
+    np.testing.assert_array_equal(both.maps[both.arrays["scene_map_index"][tail]],
+                                  two.maps[two.arrays["scene_map_index"]])
     train_idx, val_idx = both.split(0.2, 10_000, seed=42)
     assert not set(ids[train_idx]) & set(ids[val_idx])
     with pytest.raises(ValueError, match="twice"):
@@ -323,7 +325,7 @@ def test_style_sensitive_scenes_and_their_weight(data_dir, tmp_path):
         if not has_ped and (np.abs(style[rows][:, 2]) < 0.3).all():
             # a straight line under every style, up to 2 cm of noise and a yield slow-down of < 0.12 m
             assert not flag[rows].any()
-        elif has_ped and (style[rows][:, 1] > 0.5).any():  # pass > 0.5 bends the path to -y, neutral bends it 0.35 m to +y
+        elif has_ped and (style[rows][:, 1] > 0.5).any():  # pass > 0.5 bends the path to -y, neutral 0.35 m to +y
             assert flag[rows].all()
     assert 0 < flag.mean() < 1
     with pytest.raises(ValueError, match="threshold"):

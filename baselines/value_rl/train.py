@@ -199,7 +199,8 @@ class Trainer:
                 times.append(len(rew) * self.sim_config.dt)
         sr = float(np.mean([o is Outcome.SUCCESS for o in outcomes])) if n else float("nan")
         cr = float(np.mean([o.is_collision for o in outcomes])) if n else float("nan")
-        return {"episode": episode, "val_sr": sr, "val_cr": cr, "val_ttg": float(np.mean(times)) if times else float("nan"),
+        return {"episode": episode, "val_sr": sr, "val_cr": cr,
+                "val_ttg": float(np.mean(times)) if times else float("nan"),
                 "val_return": float(np.mean(returns)) if n else float("nan")}
 
     # -- stage 1: imitation ------------------------------------------------------------------

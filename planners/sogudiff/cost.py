@@ -374,7 +374,6 @@ def _social_terms_numpy(states, peds, sc: StyleScales, k_tail: int, dt: float) -
     if M == 0:
         return out
     px, py, vx, vy, times = _window(states, k_tail, dt)  # [B, T]
-    T = px.shape[1]
     pjx = peds[None, :, 0] + peds[None, :, 2] * times[:, None]  # [T, M]
     pjy = peds[None, :, 1] + peds[None, :, 3] * times[:, None]
     speed, hx, hy, moving, gate_dir = _ped_frames(peds)

@@ -1,9 +1,9 @@
 """Demonstration data set loader and normalisation statistics (sogudiff-facts 3.7, 4.1).
 
 A data set is one directory, or a list of them (e.g. the ``training`` demonstrations plus the
-pass-axis supplement from ``training_encounters``).  A directory holds ``manifest.json`` (``{"shards": [file names], "counts": {...},
-"generator": {...}}``) and shard files ``shard_XXXXX.npz``.  Each shard has K demonstrations from
-S unique scenes:
+pass-axis supplement from ``training_encounters``).  A directory holds ``manifest.json``
+(``{"shards": [file names], "counts": {...}, "generator": {...}}``) and shard files
+``shard_XXXXX.npz``.  Each shard has K demonstrations from S unique scenes:
 
 ==================  =================  ==========================================================
 field               shape, dtype       meaning

@@ -145,7 +145,8 @@ def main(argv=None) -> int:
     parser.add_argument("dst", type=Path, help="output directory")
     parser.add_argument("--max-loss", type=float, default=0.1, help="metres of progress a styled plan may lose")
     parser.add_argument("--axes", nargs="+", default=None, metavar="AXIS",
-                        help=f"filter only the styled demonstrations of these axes (default: all of {list(STYLE_AXES)})")
+                        help="filter only the styled demonstrations of these axes "
+                             f"(default: all of {list(STYLE_AXES)})")
     args = parser.parse_args(argv)
     try:
         result = filter_dir(args.src, args.dst, args.max_loss, args.axes)

@@ -55,8 +55,8 @@ def side_flips(suite: str, start: int = 0, stop: Optional[int] = None, categorie
         if goal_ahead_deg is not None and abs(math.atan2(scene.goal[1], scene.goal[0])) > math.radians(goal_ahead_deg):
             continue
         start_state, goal, obst, mask, occ, has_map = ego_conditioning(scene)
-        results = expert.plan_styles(float(start_state[0]), float(start_state[1]), goal, obst[mask], occ if has_map else None,
-                                     styles, rng_seed=i)
+        results = expert.plan_styles(float(start_state[0]), float(start_state[1]), goal, obst[mask],
+                                     occ if has_map else None, styles, rng_seed=i)
         sides = [scene_measures(r.modes[0].traj_full[None, :, :2], obst, mask, "passing", None).get("pass_side")
                  for r in results]
         if sides[0] is None or sides[1] is None:

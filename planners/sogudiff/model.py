@@ -124,7 +124,8 @@ class ModelConfig:
             bad("map_channels", self.map_channels, "two widths (the third is token_dim)")
         for c in (*self.map_channels, self.token_dim):
             if c % self.map_groups:
-                bad("map_groups", self.map_groups, f"a divisor of every map CNN width {self.map_channels + (self.token_dim,)}")
+                bad("map_groups", self.map_groups,
+                    f"a divisor of every map CNN width {self.map_channels + (self.token_dim,)}")
         if any(a < 0 or a >= n_levels for a in self.attention_levels):
             bad("attention_levels", self.attention_levels, f"levels in 0..{n_levels - 1}")
         if self.up_attention_levels is not None and any(a < 0 or a >= n_levels for a in self.up_attention_levels):
@@ -753,8 +754,8 @@ def read_checkpoint_dict(path) -> dict:
     except Exception as err:  # unpickling errors of all kinds
         raise ValueError(f"{path}: not a readable SoGuDiff checkpoint ({type(err).__name__}: {err})") from err
     if not isinstance(obj, dict) or obj.get("format") != CHECKPOINT_FORMAT:
-        raise ValueError(f"{path}: not a SoGuDiff checkpoint (format tag {obj.get('format') if isinstance(obj, dict) else None!r}, "
-                         f"expected {CHECKPOINT_FORMAT!r})")
+        tag = obj.get("format") if isinstance(obj, dict) else None
+        raise ValueError(f"{path}: not a SoGuDiff checkpoint (format tag {tag!r}, expected {CHECKPOINT_FORMAT!r})")
     version = obj.get("code_version", {}).get("model_code_version")
     if version != MODEL_CODE_VERSION:
         raise ValueError(f"{path} was written by model code version {version!r}, but this code is version "

@@ -76,8 +76,8 @@ def scene_measures(traj: np.ndarray, obst: np.ndarray, mask: np.ndarray, categor
                 out["pass_side"] = float(np.mean(np.sign(rel @ left)))
         if category == "group":
             ids = np.asarray(group_ids)[mask]
-            p = obst[mask][:, :2]
-            pairs = [(a, b) for a in range(len(ids)) for b in range(a + 1, len(ids)) if ids[a] >= 0 and ids[a] == ids[b]]
+            pairs = [(a, b) for a in range(len(ids)) for b in range(a + 1, len(ids))
+                     if ids[a] >= 0 and ids[a] == ids[b]]
             if pairs:
                 gaps = []
                 for a, b in pairs:

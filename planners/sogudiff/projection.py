@@ -935,7 +935,7 @@ class _CasadiNLP:
         return lbw, ubw, lbg, ubg
 
     def solve(self, ref, x0, obs, rad, Xw, Uw):
-        N, S = self._N, self._S
+        N = self._N
         ox = obs[1:, :, 0].T  # [S, N]
         oy = obs[1:, :, 1].T
         par = np.concatenate([ref.T.ravel(order="F"), ox.ravel(order="F"), oy.ravel(order="F"), rad])

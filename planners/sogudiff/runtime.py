@@ -315,7 +315,8 @@ class FusedUNet:
         cfg = model.cfg
         unsupported = self.unsupported(cfg)
         if unsupported:
-            raise ValueError(f"backend='fused' does not support this model config ({', '.join(f'{k}={getattr(cfg, k)!r}' for k in unsupported)}); "
+            keys = ", ".join(f"{k}={getattr(cfg, k)!r}" for k in unsupported)
+            raise ValueError(f"backend='fused' does not support this model config ({keys}); "
                              f"use backend='torch' (or 'onnx')")
         self.cfg = cfg
         unet = model.unet
@@ -368,7 +369,8 @@ class FusedUNet:
         self.first_attention = int(unet.first_attention)
         offsets = np.cumsum([0] + [a.size for a in self._arrays])
         self.flat = np.concatenate([a.ravel() for a in self._arrays]).astype(np.float32)
-        self.table = np.array([[offsets[i], a.shape[0], a.shape[1]] for i, a in enumerate(self._arrays)], dtype=np.int64)
+        self.table = np.array([[offsets[i], a.shape[0], a.shape[1]] for i, a in enumerate(self._arrays)],
+                              dtype=np.int64)
         self.c_max = max(cfg.channels)
         self.unet = unet
 
