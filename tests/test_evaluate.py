@@ -205,7 +205,7 @@ def test_smoke_experiment_runs_every_planner(tmp_path):
     assert len(df) == 13 and (df["outcome"] != "error").all()
 
 
-def test_skip_final_collection_freezes_once_at_exit_and_keeps_flushing(tmp_path):
+def test_skip_final_collection_freezes_at_exit_and_keeps_flushing(tmp_path):
     """Called by the parent and every job: at exit the collector is frozen (the interpreter's final full
     collection skipped), not before, and buffered output still reaches its file."""
     script = textwrap.dedent(f"""
