@@ -114,6 +114,7 @@ class HolonomicTrackedPlanner(Planner):
     """
 
     supports_batch = True
+    supports_refill = True
 
     def __init__(self):
         self._context: Optional[EpisodeContext] = None
@@ -147,13 +148,17 @@ class HolonomicTrackedPlanner(Planner):
         return self._act(obs, self._context)
 
     def reset_batch(self, scene_infos: Sequence[SceneInfo]) -> None:
+        """Start the episodes of ``scene_infos``; episodes already running keep their context (refills)."""
         batch = {}
         for info in scene_infos:
             ctx = self._make_context(info)
             if info.episode_id in batch:
                 raise ValueError(f"reset_batch: duplicate SceneInfo.episode_id {info.episode_id!r}")
             batch[info.episode_id] = ctx
-        self._batch = batch
+        self._batch.update(batch)
+
+    def end_episode(self, episode_id) -> None:
+        self._batch.pop(episode_id, None)
 
     def act_batch(self, observations: Sequence[Observation], episode_ids: Sequence[Any]) -> list[tuple[float, float]]:
         if len(observations) != len(episode_ids):

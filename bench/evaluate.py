@@ -8,11 +8,15 @@ Usage::
 
 Each job writes ``episodes.parquet`` (one row per episode: suite, index, seed,
 category, planner name, label and config hash, style, outcome, every metric of
-:mod:`bench.metrics`, latency, git commit) and ``config.yaml`` into its own output
-directory (``results/<name>/...``, see ``conf/evaluate.yaml``).  A rerun skips
-the stored episodes; a rerun with a different config in the same directory is
-refused.  After a multirun, ``bench.callbacks.ReportOnMultirunEnd`` aggregates
-the sweep with :mod:`bench.report`.
+:mod:`bench.metrics`, latency, the planner's recovered faults, git commit) and
+``config.yaml`` into its own output directory (``results/<name>/...``, see
+``conf/evaluate.yaml``).  Every episode is stored as soon as it ends
+(:class:`bench.store.ResultStore`), so a killed job loses nothing it finished; a
+rerun skips the stored episodes; a rerun with a different config in the same
+directory is refused.  The closing line gives SR/TR/CR/ER over all episodes (an
+episode whose planner raised is a failure); a job whose episodes all ended in
+an error exits non-zero.  After a multirun, ``bench.callbacks.ReportOnMultirunEnd``
+aggregates the sweep with :mod:`bench.report`.
 
 Everything is validated before the first episode: the suite range, style values
 (each in [-1, 1]) and every ``*weight*`` key of the planner config (>= 0).
@@ -51,24 +55,78 @@ def git_commit() -> str:
 
 
 # -- validation ------------------------------------------------------------------------------
+def _yaml_suite_argv(args: list[str]) -> list[str]:
+    """Command-line overrides with ``suite=yaml:<path>`` (or a comma sweep of such files) given as ``suite.name=``.
+
+    ``suite=`` picks a config of the ``conf/suite/`` group, so Hydra would look for a config named
+    ``yaml:<path>``; a scene file is a value of ``suite.name`` on the default suite config instead.
+    ``+suite=``, ``++suite=`` and ``~suite=`` overrides and every other argument are left as they are.
+    """
+    out = []
+    for arg in args:
+        if arg.startswith("suite="):
+            value = arg[len("suite="):]
+            is_yaml = [v.strip().strip("'\"").startswith("yaml:") for v in value.split(",")]
+            if all(is_yaml):
+                arg = f"suite.name={value}"
+            elif any(is_yaml):
+                raise ValueError(f"{arg}: a sweep cannot mix suite configs and yaml: files; give the suites as "
+                                 f"suite.name=<name>,yaml:<path>,... instead")
+        out.append(arg)
+    return out
+
+
+def _job_dirname(override_dirname: str) -> str:
+    """A path-safe job directory name from ``hydra.job.override_dirname``: each ``yaml:<path>`` value becomes
+    ``yaml:<file stem>``, so that the folders of a scene file's path do not nest the job directory; every other
+    override is kept exactly as it is (existing results folders are named by them).  A sweep's job sees its
+    overrides with Hydra's escapes (``yaml\\:a/b.yaml``); both spellings give ``yaml:b``."""
+    import re
+
+    def stem(match) -> str:
+        path = re.sub(r"\\(.)", r"\1", match.group(1))
+        return f"yaml:{Path(path).stem or path}"
+
+    return re.sub(r"yaml\\?:((?:\\.|[^,'\"\\])*)", stem, override_dirname)
+
+
+def _register_resolvers() -> None:
+    """Register ``${job_dirname:...}`` (used by ``conf/evaluate.yaml``'s job directories) once per process;
+    Hydra hands registered resolvers on to the processes of its launchers."""
+    if not OmegaConf.has_resolver("job_dirname"):
+        OmegaConf.register_new_resolver("job_dirname", _job_dirname)
+
+
+def _index_value(suite_cfg, key: str, allowed: str):
+    """``suite.<key>`` as an int, or None where it is unset; anything else (3.5, "abc", true) is an error."""
+    value = suite_cfg.get(key, None)
+    if value is not None and (isinstance(value, bool) or not isinstance(value, int)):
+        raise ValueError(f"suite.{key} = {value!r}: must be an integer scene index ({allowed})")
+    return value
+
+
 def suite_range(suite_cfg) -> tuple[str, int, int]:
-    """(name, start, stop) of the suite config, checked against the suite's size."""
-    from envs.scenarios import list_suites, suite_size
+    """(name, start, stop) of the suite config, checked against the suite's size.
+
+    A ``yaml:<path>`` suite is loaded and every one of its scenes validated here, before the first episode,
+    so that a broken file fails at once with the list of all its broken scenes.
+    """
+    from envs.scenarios import list_suites, load_yaml_suite, suite_size
 
     name = str(suite_cfg.name)
     if name not in list_suites() and not name.startswith("yaml:"):
-        raise ValueError(f"suite.name: unknown suite {name!r}; known suites: {list_suites()}")
-    size = suite_size(name)
-    start = int(suite_cfg.get("start", 0) or 0)
-    stop = suite_cfg.get("stop", None)
+        raise ValueError(f"suite.name: unknown suite {name!r}; known suites: {list_suites()} (or 'yaml:<path>')")
+    size = len(load_yaml_suite(name[len("yaml:"):])) if name.startswith("yaml:") else suite_size(name)
+    allowed = (f"0 <= start < stop <= {size}, stop null = to the end" if size is not None
+               else "0 <= start < stop; the suite is unbounded")
+    start = _index_value(suite_cfg, "start", allowed)
+    start = 0 if start is None else start
+    stop = _index_value(suite_cfg, "stop", allowed)
     if stop is None:
         if size is None:
             raise ValueError(f"suite.stop: the suite {name!r} is unbounded; set suite.stop to an end index")
         stop = size
-    stop = int(stop)
-    upper = size if size is not None else None
-    if start < 0 or stop <= start or (upper is not None and stop > upper):
-        allowed = f"0 <= start < stop <= {upper}" if upper is not None else "0 <= start < stop"
+    if start < 0 or stop <= start or (size is not None and stop > size):
         raise ValueError(f"suite.start/suite.stop = {start}/{stop} is outside the suite {name!r}: {allowed}")
     return name, start, stop
 
@@ -186,23 +244,35 @@ def evaluate(cfg: DictConfig, output_dir, planner=None) -> pd.DataFrame:
     last_flush = time.monotonic()
     flush_cost = 0.0
     n_new = 0
+    on_step = None
+    if progress is not None:
+        note = planner.startup_note() if callable(getattr(planner, "startup_note", None)) else None
+        progress.set_postfix_str(f"first step: {note}" if note else "first step", refresh=True)
+        on_step = _step_counter(progress)
     try:
-        scenes = (get_scene(suite, i) for i in todo)
+        if suite.startswith("yaml:"):  # read and parse the file once, not once per episode
+            from envs.scenarios import load_yaml_suite
+
+            file_scenes = load_yaml_suite(suite[len("yaml:"):])
+            scenes = (file_scenes[i] for i in todo)
+        else:
+            scenes = (get_scene(suite, i) for i in todo)
         for log, metrics in run_episodes(planner, scenes, sim_cfg, batch_size=int(run.batch_size),
-                                         base_seed=base_seed):
+                                         base_seed=base_seed, on_step=on_step):
             row: dict[str, Any] = {
                 "suite": suite, "index": int(log.index), "seed": base_seed, "category": log.category,
                 "planner": name, "planner_label": label, "config_hash": chash, **style_cols,
                 "outcome": log.outcome.value, **metrics,
                 "error_message": log.error[-4000:] if log.error else "",
+                "faults": int(log.faults), "fault_message": log.fault_message[-2000:],
                 "git_commit": commit, "job_dir": str(output_dir),
             }
             for key, vals in log.extras.items():
                 if isinstance(vals, np.ndarray) and vals.size and np.issubdtype(vals.dtype, np.number):
                     row[f"info_{key}"] = float(np.nanmean(vals))
-            store.add([row])
-            if bool(run.get("save_logs", False)):
+            if bool(run.get("save_logs", False)):  # the log first: a stored row always has its log
                 log.save_npz(store.log_path(suite, log.index, base_seed))
+            store.add([row])
             n_new += 1
             if progress is not None:
                 progress.update(1)
@@ -213,26 +283,56 @@ def evaluate(cfg: DictConfig, output_dir, planner=None) -> pd.DataFrame:
                 last_flush = time.monotonic()
                 flush_cost = last_flush - t_flush
     finally:
-        store.flush()
+        store.close()
         if progress is not None:
             progress.close()
     df = store.dataframe()
     print(summary_line(df, label, suite, output_dir, n_new))
+    mine = df[df["index"].isin(indices)] if len(df) else df
+    if len(mine) and (mine["outcome"] == "error").all():
+        first = str(mine["error_message"].iloc[0]).strip().splitlines()
+        raise EpisodeErrors(f"[{label}] all {len(mine)} episodes of {suite} ended in an error; the first: "
+                            f"{first[-1] if first else '(no message)'} (tracebacks in the error_message column "
+                            f"of {store.path})")
     return df
 
 
+class EpisodeErrors(RuntimeError):
+    """Every episode of a job raised: the job fails (non-zero exit) after storing them."""
+
+
+def _step_counter(progress):
+    """An ``on_step`` callback that shows the lockstep step count on the progress bar (at most once a second),
+    so that a long first batch is seen to move."""
+    state = {"steps": 0, "shown": 0.0}
+
+    def on_step(n_running: int) -> None:
+        state["steps"] += 1
+        now = time.monotonic()
+        if now - state["shown"] >= 1.0:
+            state["shown"] = now
+            progress.set_postfix_str(f"step {state['steps']}, {n_running} running", refresh=True)
+
+    return on_step
+
+
 def summary_line(df: pd.DataFrame, label: str, suite: str, output_dir, n_new: int) -> str:
+    """One line per job: SR/TR/CR/ER over every stored episode (an error is a failed episode), TTG over
+    successes, and the number of episodes in which the planner recovered from faults of its own."""
     if df.empty:
         return f"[{label}] no episodes stored in {output_dir}"
     from envs.types import Outcome
 
-    err = df["outcome"] == Outcome.ERROR.value
-    ok = df[~err]
-    n = len(ok)
-    pct = lambda col: 100.0 * float(ok[col].mean()) if n else float("nan")  # noqa: E731
-    ttg = float(ok["ttg"].mean()) if n else float("nan")
-    return (f"[{label}] {suite}: {len(df)} episodes ({n_new} new, {int(err.sum())} errors) "
-            f"SR {pct('success'):.1f}% TR {pct('timeout'):.1f}% CR {pct('collision'):.1f}% "
+    n = len(df)
+    outcome = df["outcome"].astype(str)
+    pct = lambda *kinds: 100.0 * float(outcome.isin([k.value for k in kinds]).sum()) / n  # noqa: E731
+    success = outcome == Outcome.SUCCESS.value
+    ttg = float(df.loc[success, "ttg"].mean()) if success.any() else float("nan")
+    errors = int((outcome == Outcome.ERROR.value).sum())
+    faulty = int((df["faults"].fillna(0) > 0).sum()) if "faults" in df else 0
+    return (f"[{label}] {suite}: {n} episodes ({n_new} new, {errors} errors, {faulty} with planner faults) "
+            f"SR {pct(Outcome.SUCCESS):.1f}% TR {pct(Outcome.TIMEOUT):.1f}% "
+            f"CR {pct(Outcome.COLLISION, Outcome.COLLISION_MAP):.1f}% ER {pct(Outcome.ERROR):.1f}% "
             f"TTG {ttg:.2f}s -> {output_dir}")
 
 
@@ -252,6 +352,8 @@ def _hydra_main():
     import hydra
     from hydra.core.hydra_config import HydraConfig
 
+    _register_resolvers()
+
     @hydra.main(version_base="1.3", config_path="../conf", config_name="evaluate")
     def app(cfg: DictConfig):
         skip_final_collection()
@@ -262,6 +364,10 @@ def _hydra_main():
 
 def main():
     os.environ.setdefault("HYDRA_FULL_ERROR", "0")
+    try:
+        sys.argv[1:] = _yaml_suite_argv(sys.argv[1:])
+    except ValueError as err:
+        sys.exit(f"Error: {err}")
     skip_final_collection()
     _hydra_main()()
 

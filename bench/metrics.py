@@ -58,6 +58,7 @@ AGGREGATE_METRICS = {
     "sr": ("success", 100.0, False),
     "tr": ("timeout", 100.0, False),
     "cr": ("collision", 100.0, False),
+    "er": ("error", 100.0, False),
     "cr_agent": ("collision_agent", 100.0, False),
     "cr_map": ("collision_map", 100.0, False),
     "ttg": ("ttg", 1.0, True),
@@ -72,13 +73,22 @@ AGGREGATE_METRICS = {
     "latency_p95_ms": ("latency_p95_ms", 1.0, False),
     "num_steps": ("num_steps", 1.0, False),
 }
+#: Outcome rates: over every episode, errors included (SR + TR + CR + ER = 100 %).
+OUTCOME_METRICS = ("sr", "tr", "cr", "er", "cr_agent", "cr_map")
 #: Social metrics for which :func:`aggregate` counts the scenes where they are nonzero.
 SOCIAL_METRICS = ("psi", "psb", "tcr", "pcr", "gsr")
 
 
 # --- log access ----------------------------------------------------------------------------
 def _check_log(log: EpisodeLog) -> int:
-    """Validate the array shapes of ``log`` and return T (the number of steps)."""
+    """Validate the array shapes and values of ``log`` and return T (the number of steps).
+
+    States and actions must be finite: a NaN or inf would make the NumPy
+    definitions return NaN but the compiled pass of :func:`episode_metrics` skip
+    the sample (``d < dmin`` is false for NaN), so a corrupt log is refused here,
+    before any metric, naming the array and the first bad index.  Non-finite
+    ``planner_latency`` entries are allowed (:func:`planner_latency` ignores them).
+    """
     if not isinstance(log, EpisodeLog):
         raise ValueError(f"expected an envs.types.EpisodeLog, got {type(log).__name__}")
     if not (np.isfinite(log.dt) and log.dt > 0):
@@ -96,12 +106,32 @@ def _check_log(log: EpisodeLog) -> int:
     pv = np.asarray(log.ped_velocities)
     if pv.shape != pp.shape:
         raise ValueError(f"EpisodeLog.ped_velocities: expected shape {pp.shape} (as ped_positions), got {pv.shape}")
+    _check_finite((("robot_states", rs), ("ped_positions", pp), ("ped_velocities", pv), ("actions", actions)))
     try:
         Outcome(log.outcome)
     except ValueError:
         raise ValueError(f"EpisodeLog.outcome = {log.outcome!r} is not one of "
                          f"{[o.value for o in Outcome]}") from None
     return T
+
+
+def _check_finite(arrays) -> None:
+    """Raise ValueError naming ``EpisodeLog.<name>`` and the first non-finite entry of the first bad array of
+    ``arrays`` ((name, array) pairs), if there is one."""
+    from bench.metrics_kernel import first_non_finite
+
+    floats = []
+    for name, arr in arrays:
+        try:
+            floats.append(np.asarray(arr, dtype=np.float64))
+        except (TypeError, ValueError):
+            raise ValueError(f"EpisodeLog.{name}: expected a numeric array, got dtype {arr.dtype}") from None
+    bad = first_non_finite(*floats)
+    if bad >= 0:
+        name, arr = arrays[bad][0], floats[bad]
+        idx = tuple(int(i) for i in np.argwhere(~np.isfinite(arr))[0])
+        raise ValueError(f"EpisodeLog.{name} has the non-finite value {float(arr[idx])!r} at index {idx}; "
+                         f"metrics need finite states and actions (a corrupt log?)")
 
 
 def _pre_action(log: EpisodeLog):
@@ -424,21 +454,27 @@ def aggregate(df: pd.DataFrame, by: Sequence[str], n_boot: int = 10000, seed: in
     """Per-group means with 95 % scene-bootstrap CIs (facts 7).
 
     ``df`` holds one row per episode with the :data:`METRIC_COLUMNS` and the
-    ``by`` columns (NaN keys form their own group).  Rows with ``error`` = 1 are
-    excluded from every metric and counted in ``n_errors``.  Per group:
+    ``by`` columns (NaN keys form their own group).  An episode that ended in an
+    error (``error`` = 1: the planner raised) is a failed episode: it counts in
+    the outcome rates and in ``n_errors``, while its truncated log is left out of
+    the other metrics.  Per group:
 
-    * ``sr``/``tr``/``cr`` (and ``cr_agent``/``cr_map``): percent of the valid
-      episodes that succeeded / timed out / collided;
+    * ``sr``/``tr``/``cr``/``er`` (and ``cr_agent``/``cr_map``): percent of all
+      episodes that succeeded / timed out / collided / ended in an error, so
+      SR + TR + CR + ER = 100;
     * ``ttg``/``pl``: mean over successful episodes;
-    * every other metric: NaN-aware mean over episodes, PSI/TCR/PCR/GSR in percent as in the paper (PSB and GSR are NaN
-      where undefined);
+    * every other metric: NaN-aware mean over the episodes without an error,
+      PSI/TCR/PCR/GSR in percent as in the paper (PSB and GSR are NaN where
+      undefined);
     * ``<m>_lo``/``<m>_hi``: 95 % percentile bootstrap CI.  A scene is the set of
       rows sharing ``scene_cols`` (each row is its own scene when a column is
       missing); a resample draws the group's scenes with replacement and pools
       their episodes, so one row per scene is the plain row bootstrap.  The
       generator is seeded from ``seed`` and the group key, so a group's CI does not
       depend on which other groups are present;
-    * ``n_episodes`` (all rows, errors included), ``n_errors``, ``n_scenes`` and
+    * ``n_episodes`` (all rows, errors included), ``n_errors``, ``n_faults``
+      (episodes whose planner recovered from an exception of its own: column
+      ``faults`` > 0, 0 when the column is missing), ``n_scenes`` and
       ``n_nonzero_<m>``: scenes where social metric m is nonzero in some episode.
     """
     by = list(by)
@@ -465,6 +501,12 @@ def aggregate(df: pd.DataFrame, by: Sequence[str], n_boot: int = 10000, seed: in
             v = np.where(success == 1.0, v, np.nan)
         values[:, k] = v
     is_error = np.nan_to_num(df["error"].to_numpy(dtype=np.float64), nan=0.0) != 0.0
+    outcome_idx = [names.index(m) for m in OUTCOME_METRICS]
+    rest = np.ones(len(names), dtype=bool)
+    rest[outcome_idx] = False
+    values[np.ix_(is_error, rest)] = np.nan  # an error's truncated log enters only the outcome rates
+    faulty = (np.nan_to_num(pd.to_numeric(df["faults"], errors="coerce").to_numpy(dtype=np.float64), nan=0.0) > 0
+              if "faults" in df.columns else np.zeros(len(df), dtype=bool))
     if scene_cols:
         scene_code = pd.MultiIndex.from_frame(df[scene_cols].astype(str)).factorize(sort=True)[0] \
             if len(scene_cols) > 1 else pd.factorize(df[scene_cols[0]].astype(str), sort=True)[0]
@@ -484,9 +526,8 @@ def aggregate(df: pd.DataFrame, by: Sequence[str], n_boot: int = 10000, seed: in
         key = key if isinstance(key, tuple) else (key,)
         idx = np.asarray(idx)
         row = dict(zip(by, key))
-        ok = idx[~is_error[idx]]
-        vals = values[ok]
-        codes, scene_of_row = np.unique(scene_code[ok], return_inverse=True)
+        vals = values[idx]
+        codes, scene_of_row = np.unique(scene_code[idx], return_inverse=True)
         S = len(codes)
         defined = np.isfinite(vals)
         sums = np.zeros((S, len(names)))
@@ -504,6 +545,7 @@ def aggregate(df: pd.DataFrame, by: Sequence[str], n_boot: int = 10000, seed: in
             row[m], row[f"{m}_lo"], row[f"{m}_hi"] = float(mean[k]), float(lo[k]), float(hi[k])
         row["n_episodes"] = int(len(idx))
         row["n_errors"] = int(is_error[idx].sum())
+        row["n_faults"] = int(faulty[idx].sum())
         row["n_scenes"] = int(S)
         nonzero = np.zeros((S, len(social_idx)), dtype=bool)
         np.logical_or.at(nonzero, scene_of_row, defined[:, social_idx] & (vals[:, social_idx] != 0.0))
@@ -511,7 +553,7 @@ def aggregate(df: pd.DataFrame, by: Sequence[str], n_boot: int = 10000, seed: in
             row[f"n_nonzero_{m}"] = int(nonzero[:, k].sum())
         rows.append(row)
     columns = by + [c for m in names for c in (m, f"{m}_lo", f"{m}_hi")] + \
-        ["n_episodes", "n_errors", "n_scenes"] + [f"n_nonzero_{m}" for m in SOCIAL_METRICS]
+        ["n_episodes", "n_errors", "n_faults", "n_scenes"] + [f"n_nonzero_{m}" for m in SOCIAL_METRICS]
     return pd.DataFrame(rows, columns=columns)
 
 

@@ -3,10 +3,18 @@
 :mod:`bench.metrics` holds the readable NumPy definitions (MeanD, PSI, PSB, TCR,
 PCR, GSR; sogudiff-facts section 7.2) and their known-answer tests; this kernel
 computes the same quantities with the same constants, tie-breaking and NaN rules
-in a single loop over the log, because the evaluator computes them after every
-episode and per-call NumPy overhead dominated for logs of a few dozen steps
-(`python -m bench.perf overhead`).  ``tests/test_metrics.py`` checks that both give
-identical values on simulated and hand-built episodes.
+(which metric is NaN when there is no pre-action state, no pedestrian, no
+qualifying pass or no group) in a single loop over the log, because the
+evaluator computes them after every episode and per-call NumPy overhead
+dominated for logs of a few dozen steps (`python -m bench.perf overhead`).
+``tests/test_metrics.py`` checks that both give identical values on simulated and
+hand-built episodes, edge cases included.
+
+Inputs must be finite.  The comparisons here are false for NaN, so a NaN sample
+would be skipped (MeanD inf, PSB from the other samples) where the NumPy
+definitions propagate it; :func:`bench.metrics._check_log` therefore refuses a
+log with a non-finite state before either path runs, and this kernel raises
+ValueError on non-finite input of its own, for direct callers.
 """
 
 from __future__ import annotations
@@ -18,13 +26,43 @@ from numba import njit
 
 
 @njit(cache=True)
+def first_non_finite(robot_states, ped_positions, ped_velocities, actions):
+    """Position (0-3) of the first of the four arrays that holds a NaN or inf, -1 when all are finite.
+
+    The fast path of :func:`bench.metrics._check_log`, which runs on every metric call: one compiled pass
+    instead of four NumPy reductions; the caller locates the bad entry with NumPy for its message."""
+    for x in robot_states.flat:
+        if not math.isfinite(x):
+            return 0
+    for x in ped_positions.flat:
+        if not math.isfinite(x):
+            return 1
+    for x in ped_velocities.flat:
+        if not math.isfinite(x):
+            return 2
+    for x in actions.flat:
+        if not math.isfinite(x):
+            return 3
+    return -1
+
+
+@njit(cache=True)
 def social_metrics(robot_pos, robot_vel, ped_pos, ped_vel, d_int, d_per, d_soc, psb_min_speed, psb_cos,
                    ttc_threshold, cutoff_horizon, cutoff_min_speed, group_max_dv, group_min_together):
     """(MeanD, PSI, PSB, TCR, PCR, GSR) of the T pre-action states: ``robot_pos``/``robot_vel`` (T, 2),
-    ``ped_pos``/``ped_vel`` (T, N, 2), float64.  Formulas: the docstrings of :mod:`bench.metrics`."""
+    ``ped_pos``/``ped_vel`` (T, N, 2), finite float64 (ValueError otherwise).  Formulas: the docstrings of
+    :mod:`bench.metrics`."""
     T = robot_pos.shape[0]
     N = ped_pos.shape[1]
     nan = np.nan
+    for t in range(T):
+        for k in range(2):
+            if not (math.isfinite(robot_pos[t, k]) and math.isfinite(robot_vel[t, k])):
+                raise ValueError("social_metrics: non-finite robot position or velocity; the inputs must be finite")
+            for j in range(N):
+                if not (math.isfinite(ped_pos[t, j, k]) and math.isfinite(ped_vel[t, j, k])):
+                    raise ValueError("social_metrics: non-finite pedestrian position or velocity; the inputs must "
+                                     "be finite")
     if T == 0:
         return nan, nan, nan, nan, nan, nan
     if N == 0:

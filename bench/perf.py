@@ -7,6 +7,7 @@
     python -m bench.perf value        # CADRL / LSTM-RL / SARL / RGL: one lookahead step; act_batch vs act
     python -m bench.perf escape       # SoGuDiff escape fallback (8 escape projections) vs one projection
     python -m bench.perf scenes       # training-scene generation and the report's bootstrap aggregation
+    python -m bench.perf refill       # SoGuDiff lockstep batches refilled as episodes end vs whole batches
     python -m bench.perf all
 
 Each figure is a median over repeats; ratios compare against a baseline measured
@@ -347,8 +348,36 @@ def bench_scenes(num_scenes: int = 100, first: int = 5000) -> None:
                 [[1e3 * per_scene, "<= 20", t_agg, "<= 5"]])
 
 
+def bench_refill(num_scenes: int = 64, batch: int = 32, style=(0.0, 1.0, 0.0, 0.0)) -> None:
+    """Table II's workload (SoGuDiff on ``geometric`` scenes, one style point, lockstep batches of 32): episodes
+    per second with the batch refilled as each episode ends against whole batches, alternating twice in one
+    process.  Both runs give the same episodes (per-episode seeds)."""
+    from bench.runner import run_episodes
+    from envs.scenarios import get_scene
+    from planners.sogudiff.planner import SoGuDiffPlanner
+
+    planner = SoGuDiffPlanner(style=style, threads=1)
+    scenes = [get_scene("geometric", i) for i in range(num_scenes)]
+    list(run_episodes(planner, scenes[:2], batch_size=2, metrics_fn=lambda log: {}))  # kernels loaded
+    times: dict[bool, list[float]] = {True: [], False: []}
+    steps: dict[bool, list[int]] = {True: [], False: []}
+    for refill in (False, True, False, True):
+        planner.supports_refill = refill
+        t0 = time.perf_counter()
+        logs = [log for log, _ in run_episodes(planner, scenes, batch_size=batch, metrics_fn=lambda log: {})]
+        times[refill].append(time.perf_counter() - t0)
+        steps[refill].append(sum(log.num_steps for log in logs))
+    rows = [[("refilled" if r else "whole batches"), num_scenes, steps[r][0], min(times[r]),
+             num_scenes / min(times[r])] for r in (False, True)]
+    rows.append(["ratio refilled / whole", "", "", min(times[True]) / min(times[False]),
+                 min(times[False]) / min(times[True])])
+    print_table(f"SoGuDiff lockstep refill ({num_scenes} geometric scenes, style {style}, batch {batch})",
+                ["batches", "episodes", "episode-steps", "best of 2 s", "episodes/s"], rows)
+
+
 SECTIONS = {"env": bench_env, "overhead": bench_overhead, "joblib": bench_joblib, "sogudiff": bench_sogudiff,
-            "value": bench_value, "escape": bench_escape, "scenes": bench_scenes}
+            "value": bench_value, "escape": bench_escape, "scenes": bench_scenes,
+            "refill": bench_refill}
 
 
 def main(argv=None) -> None:

@@ -28,17 +28,18 @@ import numpy as np
 import pandas as pd
 
 from bench.metrics import AGGREGATE_METRICS, METRIC_COLUMNS, SOCIAL_METRICS, aggregate
+from bench.store import REQUIRED_COLUMNS, load_episodes, read_store_hash  # noqa: F401 (REQUIRED_COLUMNS re-exported)
 
 STYLE_COLUMNS = ["style_prox", "style_pass", "style_yield", "style_group"]
-#: Columns a results file must have; the others in RESULT_COLUMNS are filled in when missing.
-REQUIRED_COLUMNS = ["suite", "index", "seed", "planner", "planner_label", "config_hash", "outcome", *METRIC_COLUMNS]
+#: Columns a results file must have (the schema is bench.store's); the optional ones are filled in when missing:
+#: OPTIONAL_COLUMNS maps each optional column of bench.store.EPISODE_COLUMNS to its default.
 OPTIONAL_COLUMNS = {"category": "", **{c: np.nan for c in STYLE_COLUMNS}, "error_message": "", "git_commit": "",
-                    "job_dir": ""}
+                    "job_dir": "", "faults": 0, "fault_message": ""}
 DUPLICATE_KEY = ["config_hash", "suite", "index", "seed"]
 
 #: Display name, decimals and unit of every aggregated metric.
 METRIC_DISPLAY = {
-    "sr": ("SR (%)", 1), "tr": ("TR (%)", 1), "cr": ("CR (%)", 1),
+    "sr": ("SR (%)", 1), "tr": ("TR (%)", 1), "cr": ("CR (%)", 1), "er": ("ER (%)", 1),
     "cr_agent": ("CR agent (%)", 1), "cr_map": ("CR map (%)", 1),
     "ttg": ("TTG (s)", 2), "pl": ("PL (m)", 2), "mean_d": ("MeanD (m)", 2),
     "psi": ("PSI (%)", 2), "psb": ("PSB", 3), "tcr": ("TCR (%)", 2), "pcr": ("PCR (%)", 2), "gsr": ("GSR (%)", 2),
@@ -48,23 +49,27 @@ METRIC_DISPLAY = {
 KEY_DISPLAY = {"planner_label": "Planner", "planner": "Planner", "suite": "Suite", "category": "Category",
                "style_prox": "prox", "style_pass": "pass", "style_yield": "yield", "style_group": "group"}
 #: Which way is better, for the comparison and category tables.
-BEST_DIRECTION = {"sr": "max", "tr": "min", "cr": "min", "ttg": "min", "pl": "min", "mean_d": "max", "psi": "min"}
+BEST_DIRECTION = {"sr": "max", "tr": "min", "cr": "min", "er": "min", "ttg": "min", "pl": "min", "mean_d": "max", "psi": "min"}
 
-COMPARISON_METRICS = ["sr", "tr", "cr", "ttg", "pl", "mean_d", "psi"]
-STYLE_METRICS = ["sr", "tr", "cr", "mean_d", "psb", "tcr", "pcr", "gsr"]
-CATEGORY_METRICS = ["sr", "cr", "ttg", "mean_d", "psi", "psb", "tcr", "pcr", "gsr"]
+COMPARISON_METRICS = ["sr", "tr", "cr", "er", "ttg", "pl", "mean_d", "psi"]
+STYLE_METRICS = ["sr", "tr", "cr", "er", "mean_d", "psb", "tcr", "pcr", "gsr"]
+CATEGORY_METRICS = ["sr", "cr", "er", "ttg", "mean_d", "psi", "psb", "tcr", "pcr", "gsr"]
 
 
 # --- loading ---------------------------------------------------------------------------------
 def load_results(root) -> pd.DataFrame:
     """Concatenate every ``episodes.parquet`` under ``root`` (recursively).
 
-    A file that cannot be read, or lacks a column of :data:`REQUIRED_COLUMNS`,
-    raises ValueError naming the file.  Missing optional columns are filled
-    (category "", style NaN, ...); a ``source_dir`` column holds the directory
-    each row was read from (where its ``logs/`` live even if the results were
-    moved).  Rows repeating (config_hash, suite, index, seed) are dropped, the
-    first kept in path order, with a warning.
+    Each file is validated as the store validates it on a rerun
+    (:func:`bench.store.load_episodes`: every column of the schema of the kind it
+    should have, :data:`REQUIRED_COLUMNS` present) and, when a ``store.json`` is
+    beside it, every row must carry its ``config_hash``; a file that cannot be
+    read or fails raises ValueError naming the file and the first mismatch.
+    Missing optional columns are filled (:data:`OPTIONAL_COLUMNS`: category "",
+    style NaN, faults 0, ...); a ``source_dir`` column holds the directory each
+    row was read from (where its ``logs/`` live even if the results were moved).
+    Rows repeating (config_hash, suite, index, seed) are dropped, the first kept
+    in path order, with a warning.
     """
     root = Path(root)
     if not root.is_dir():
@@ -74,14 +79,8 @@ def load_results(root) -> pd.DataFrame:
         raise ValueError(f"no episodes.parquet found under {str(root)!r}")
     frames = []
     for path in files:
-        try:
-            frame = pd.read_parquet(path)
-        except Exception as exc:  # pyarrow raises several types for a corrupt file
-            raise ValueError(f"cannot read results file {path}: {exc}") from exc
-        missing = [c for c in REQUIRED_COLUMNS if c not in frame.columns]
-        if missing:
-            raise ValueError(f"results file {path} is missing required column(s) {missing}; "
-                             f"an episodes.parquet must have {REQUIRED_COLUMNS}")
+        stored_hash = read_store_hash(path.parent)
+        frame = load_episodes(path, stored_hash, hash_source=f"the config_hash in {path.parent / 'store.json'}")
         frame = frame.copy()
         for col, default in OPTIONAL_COLUMNS.items():
             if col not in frame.columns:
@@ -92,7 +91,7 @@ def load_results(root) -> pd.DataFrame:
     if not frames:
         raise ValueError(f"every episodes.parquet under {str(root)!r} is empty")
     df = pd.concat(frames, ignore_index=True)
-    for col in STYLE_COLUMNS + METRIC_COLUMNS:
+    for col in STYLE_COLUMNS + METRIC_COLUMNS + ["faults"]:
         df[col] = pd.to_numeric(df[col], errors="coerce").astype(np.float64)
     dup = df.duplicated(subset=DUPLICATE_KEY, keep="first")
     if dup.any():
@@ -124,7 +123,7 @@ def _table(df: pd.DataFrame, keys: list[str], metrics: list[str], best: dict, ti
 
 def comparison_table(df: pd.DataFrame, suite: Optional[str] = None, n_boot: int = 10000,
                      seed: int = 0) -> pd.DataFrame:
-    """Table I (baseline comparison): SR/TR/CR, TTG, PL, MeanD, PSI per ``planner_label``.
+    """Table I (baseline comparison): SR/TR/CR/ER, TTG, PL, MeanD, PSI per ``planner_label``.
 
     ``suite`` selects one suite (the paper's is ``random_crowd``); with None and
     several suites present, rows are per (suite, planner_label).  The result is
@@ -138,7 +137,7 @@ def comparison_table(df: pd.DataFrame, suite: Optional[str] = None, n_boot: int 
 
 
 def style_table(df: pd.DataFrame, suite: Optional[str] = None, n_boot: int = 10000, seed: int = 0) -> pd.DataFrame:
-    """Table II (style control): SR/TR/CR, MeanD, PSB, TCR, PCR, GSR per planner_label and style vector.
+    """Table II (style control): SR/TR/CR/ER, MeanD, PSB, TCR, PCR, GSR per planner_label and style vector.
 
     No best marks: which value is "better" depends on the requested style.
     """
@@ -232,7 +231,8 @@ def to_markdown(table: pd.DataFrame, keys: Optional[Sequence[str]] = None, metri
                 best: Optional[dict] = None, ci: bool = True, counts: bool = True) -> str:
     """A GitHub Markdown table; a cell reads ``95.2 [93.1, 97.0]`` (mean [95 % CI]), the best in bold.
 
-    ``counts`` adds the numbers of episodes and errors, and, for a table whose
+    ``counts`` adds the numbers of episodes, of errors and of episodes in which the
+    planner recovered from faults of its own (when the table has ``n_faults``), and, for a table whose
     ``attrs["nonzero"]`` is set (Table II), the numbers of scenes where each social
     metric is nonzero as one column ``a/b/c/d/e`` (PSI/PSB/TCR/PCR/GSR).
     """
@@ -250,6 +250,9 @@ def to_markdown(table: pd.DataFrame, keys: Optional[Sequence[str]] = None, metri
     if counts:
         header += ["N", "Errors"]
         body += [[str(int(v)) for v in table["n_episodes"]], [str(int(v)) for v in table["n_errors"]]]
+        if "n_faults" in table.columns:
+            header.append("Faults")
+            body.append([str(int(v)) for v in table["n_faults"]])
         nz_cols = [f"n_nonzero_{m}" for m in SOCIAL_METRICS]
         if table.attrs.get("nonzero") and all(c in table.columns for c in nz_cols):
             header.append("Scenes ≠ 0 (" + "/".join(METRIC_DISPLAY[m][0].split(" (")[0] for m in SOCIAL_METRICS) + ")")
@@ -353,6 +356,13 @@ def sweep_label(planner: str, rows: pd.DataFrame, sweep_key: str) -> str:
     return str(rows["planner_label"].iloc[0])
 
 
+def _with_errors(label: str, er_values) -> str:
+    """A legend entry with the highest ER of its points appended when any episode ended in an error."""
+    er = np.asarray(list(er_values), dtype=np.float64)
+    er = er[np.isfinite(er)]
+    return f"{label} (ER {er.max():.1f}%)" if er.size and er.max() > 0 else label
+
+
 def pareto_plot(df: pd.DataFrame, path, x: str = "ttg", y: str = "psi", sweep_key: str = "style_prox",
                 suite: Optional[str] = None, n_boot: int = 10000, seed: int = 0) -> list[Path]:
     """Efficiency vs. social compliance (default TTG vs. PSI), written as ``path``.png and .pdf.
@@ -361,7 +371,9 @@ def pareto_plot(df: pd.DataFrame, path, x: str = "ttg", y: str = "psi", sweep_ke
     planner the rows whose only non-zero style axis is ``sweep_key`` (neutral
     included) form a curve ordered by the style value, each point annotated with
     it.  Styled rows that use another axis are left out.  Whiskers are the 95 %
-    CIs on both axes.
+    CIs on both axes.  A planner whose episodes ended in errors shows its ER in
+    the legend (the highest along a curve): errors are failures that neither axis
+    sees, since TTG is over successes and PSI leaves the errors' logs out.
     """
     for name, m in (("x", x), ("y", y)):
         if m not in AGGREGATE_METRICS:
@@ -395,7 +407,7 @@ def pareto_plot(df: pd.DataFrame, path, x: str = "ttg", y: str = "psi", sweep_ke
             continue
         xe, ye = whiskers(agg.loc[[row.name]])
         ax.errorbar([row[x]], [row[y]], xerr=xe, yerr=ye, fmt=markers[(k // 10) % len(markers)],
-                    color=cmap[k % 10], capsize=3, label=str(row["planner_label"]))
+                    color=cmap[k % 10], capsize=3, label=_with_errors(str(row["planner_label"]), [row["er"]]))
         k += 1
     n_sweeps = 0
     for planner, rows in agg[on_sweep].groupby("planner", sort=True):
@@ -407,7 +419,7 @@ def pareto_plot(df: pd.DataFrame, path, x: str = "ttg", y: str = "psi", sweep_ke
         color = sweep_colors[n_sweeps % len(sweep_colors)]
         n_sweeps += 1
         ax.errorbar(rows[x], rows[y], xerr=xe, yerr=ye, fmt="-s", color=color, capsize=3,
-                    label=sweep_label(planner, rows, sweep_key))
+                    label=_with_errors(sweep_label(planner, rows, sweep_key), rows["er"]))
         for _, r in rows.iterrows():
             ax.annotate(_fmt_key(sweep_key, r[sweep_key]), (r[x], r[y]), textcoords="offset points",
                         xytext=(4, 4), fontsize=7, color=color)
@@ -572,11 +584,42 @@ def write_report(root, out_dir=None, n_boot: int = 10000, seed: int = 0) -> dict
             sections.append(f"## Trajectories: {suite} #{index}\n\n![{suite} {index}](figures/{written[0].name})\n")
     n_err = int((df["error"].fillna(0) != 0).sum())
     head = (f"# Benchmark report\n\nResults: `{Path(root)}`, {len(df)} episodes "
-            f"({n_err} errors, excluded from every metric), {df['config_hash'].nunique()} configurations. "
-            "Cells: mean [95 % scene-bootstrap CI]; SR/TR/CR in percent; TTG and PL over successful episodes.\n")
+            f"({n_err} errors), {df['config_hash'].nunique()} configurations. "
+            "Cells: mean [95 % scene-bootstrap CI]; SR/TR/CR/ER in percent of all episodes (an episode whose "
+            "planner raised is a failure, ER); TTG and PL over successful episodes; the other metrics over the "
+            "episodes without an error.\n")
+    faults = fault_summary(df)
+    if faults:
+        sections.append(faults)
     (out / "report.md").write_text(head + "\n" + "\n".join(sections))
     paths["report_md"] = out / "report.md"
     return paths
+
+
+def fault_summary(df: pd.DataFrame) -> str:
+    """A Markdown section listing, per planner label, the episodes that ended in an error or in which the
+    planner recovered from faults of its own, with the first message of each kind; "" when there are none."""
+    df = df.assign(faults=df["faults"] if "faults" in df else 0.0,
+                   fault_message=df["fault_message"] if "fault_message" in df else "")
+    err = df["error"].fillna(0) != 0
+    faulty = pd.to_numeric(df["faults"], errors="coerce").fillna(0) > 0
+    if not (err.any() or faulty.any()):
+        return ""
+    lines = ["## Errors and planner faults\n", "| Planner | Suite | Errors | First error | Episodes with faults | "
+             "Fault steps | First fault |", "|:---|:---|---:|:---|---:|---:|:---|"]
+
+    def first_line(messages: pd.Series) -> str:
+        for m in messages.astype(str):
+            text = m.strip().splitlines()
+            if text:
+                return text[-1][:160].replace("|", "\\|")
+        return ""
+
+    for (label, suite), g in df[err | faulty].groupby(["planner_label", "suite"], sort=True):
+        e, f = g["error"].fillna(0) != 0, pd.to_numeric(g["faults"], errors="coerce").fillna(0)
+        lines.append(f"| {label} | {suite} | {int(e.sum())} | {first_line(g.loc[e, 'error_message'])} | "
+                     f"{int((f > 0).sum())} | {int(f.sum())} | {first_line(g.loc[f > 0, 'fault_message'])} |")
+    return "\n".join(lines) + "\n"
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:

@@ -24,11 +24,12 @@ run:
   flush_seconds: 2.0   # rewrite episodes.parquet at most this often (and at the end)
 
 hydra:
+  # job_dirname (bench.evaluate) keeps the override names, except that suite.name=yaml:<path> becomes yaml:<file stem>
   run:
-    dir: results/${name}/single/${hydra.job.override_dirname}
+    dir: results/${name}/single/${job_dirname:${hydra.job.override_dirname}}
   sweep:
     dir: results/${name}
-    subdir: ${hydra.job.override_dirname}
+    subdir: ${job_dirname:${hydra.job.override_dirname}}
   job:
     chdir: false
     config:

@@ -16,7 +16,10 @@ Scenes come from a scenario suite (``suite``), drawn per reset from
 ``options={"scene": scene}``.  :class:`DiscreteUnicycleActions` gives CrowdNav's 81
 unicycle actions for value-based RL.
 
-Registered as ``SocialNav-v0`` (``gymnasium.make("SocialNav-v0", suite=...)``).
+Registered as ``SocialNav-v0`` when this module is imported:
+``gymnasium.make("envs.crowd_env:SocialNav-v0", suite=...)`` imports it first and works with
+every gymnasium version; after ``import envs.crowd_env`` (or with a gymnasium before 1.0, which
+loads the package's ``gymnasium.envs`` entry point) the plain id ``"SocialNav-v0"`` works too.
 """
 
 from __future__ import annotations
@@ -29,10 +32,11 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
+from envs import SOCIAL_NAV_ID, register_gymnasium_envs
 from envs.simulator import CrowdSim, SimConfig, StepResult
 from envs.types import Observation, Outcome, Scene
 
-ENV_ID = "SocialNav-v0"
+ENV_ID = SOCIAL_NAV_ID
 
 
 @dataclass(frozen=True)
@@ -211,9 +215,8 @@ class DiscreteUnicycleActions(gym.ActionWrapper):
 
 
 def register() -> None:
-    """Register ``SocialNav-v0`` with gymnasium (idempotent)."""
-    if ENV_ID not in gym.registry:
-        gym.register(id=ENV_ID, entry_point="envs.crowd_env:CrowdNavEnv")
+    """Register ``SocialNav-v0`` with gymnasium (idempotent; the same registration as the entry point's)."""
+    register_gymnasium_envs()
 
 
 register()

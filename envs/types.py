@@ -360,6 +360,8 @@ class EpisodeLog:
     seed: int = -1
     has_map: bool = False
     error: str = ""
+    faults: int = 0  # steps in which the planner caught an exception of its own and fell back (e.g. a stop)
+    fault_message: str = ""  # the first such exception, "" when none
     extras: dict = field(default_factory=dict)
 
     @property
@@ -382,7 +384,8 @@ class EpisodeLog:
             goal=self.goal, robot_radius=self.robot_radius, actions=self.actions,
             applied_actions=self.applied_actions, outcome=self.outcome.value,
             planner_latency=self.planner_latency, category=self.category, suite=self.suite,
-            index=self.index, seed=self.seed, has_map=self.has_map, error=self.error)
+            index=self.index, seed=self.seed, has_map=self.has_map, error=self.error, faults=self.faults,
+            fault_message=self.fault_message)
 
     @classmethod
     def load_npz(cls, path) -> "EpisodeLog":
@@ -393,4 +396,6 @@ class EpisodeLog:
                 goal=z["goal"], robot_radius=float(z["robot_radius"]), actions=z["actions"],
                 applied_actions=z["applied_actions"], outcome=Outcome(str(z["outcome"])),
                 planner_latency=z["planner_latency"], category=str(z["category"]), suite=str(z["suite"]),
-                index=int(z["index"]), seed=int(z["seed"]), has_map=bool(z["has_map"]), error=str(z["error"]))
+                index=int(z["index"]), seed=int(z["seed"]), has_map=bool(z["has_map"]), error=str(z["error"]),
+                faults=int(z["faults"]) if "faults" in z else 0,
+                fault_message=str(z["fault_message"]) if "fault_message" in z else "")

@@ -71,7 +71,14 @@ class Planner(abc.ABC):
     and keep one state per ``episode_id``; the default loops over ``act`` and is
     only valid for planners without per-episode state, so stateful planners that
     do not override it are run one episode at a time by the evaluator
-    (``supports_batch = False``).
+    (``supports_batch = False``).  With ``supports_refill = True`` the evaluator
+    starts a new episode (``reset_batch`` with its one ``SceneInfo``) while the others
+    keep running, and calls :meth:`end_episode` when one ends; ``reset_batch`` must
+    then add episodes rather than replace the running ones.
+
+    Stochastic planners draw from ``SceneInfo.seed`` (a function of the run seed and
+    the episode's own suite and index) and their own step count only, so an episode
+    gives the same result alone and in any batch.
 
     ``fingerprint`` (optional): a short string naming state that the planner's config
     does not, such as the content hash of a weights file; the evaluator adds it to the
@@ -80,6 +87,7 @@ class Planner(abc.ABC):
 
     metadata = PlannerMetadata(name="planner")
     supports_batch = False
+    supports_refill = False
     fingerprint: Optional[str] = None
 
     @abc.abstractmethod
@@ -98,12 +106,23 @@ class Planner(abc.ABC):
         """One action per observation, for episodes run in lockstep (only called when ``supports_batch``)."""
         raise TypeError(f"{type(self).__name__} does not support lockstep batching (supports_batch = False)")
 
+    def end_episode(self, episode_id) -> None:
+        """A lockstep episode ended: release its state (default: nothing to release)."""
+
+    def startup_note(self) -> Optional[str]:
+        """What a slow first step waits for (e.g. compiling kernels), shown while it runs; None if nothing."""
+        return None
+
     def last_plan(self) -> Optional[np.ndarray]:
         """The planned world-frame trajectory ``[T, 2]`` of the last ``act`` call, if any."""
         return None
 
     def step_info(self) -> dict:
-        """Per-step diagnostics of the last ``act`` call (stage latencies, fallbacks); merged into the log."""
+        """Per-step diagnostics of the last ``act`` call (stage latencies, fallbacks); merged into the log.
+
+        Numeric entries are logged per step.  A ``fault`` entry (a non-empty string) reports an exception
+        the planner caught itself and recovered from; the benchmark counts such steps per episode (column
+        ``faults``, with the first message in ``fault_message``), so that no exception goes unseen."""
         return {}
 
 

@@ -21,6 +21,7 @@ class StraightToGoal(Planner):
 
     metadata = PlannerMetadata(name="straight", kinematics="unicycle")
     supports_batch = True
+    supports_refill = True  # stateless
 
     def __init__(self, speed: float = 1.0, gain: float = 4.0):
         if not (0.0 < float(speed) <= 10.0):

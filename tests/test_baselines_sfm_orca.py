@@ -233,7 +233,8 @@ def test_simulator_episodes_feasible_and_batch_equals_single(planner_cls):
 
     scenes = list(iter_scenes("random_crowd", 0, 6))
     single = [log for log, _ in run_episodes(planner_cls(), scenes, batch_size=1, metrics_fn=lambda log: {})]
-    batch = [log for log, _ in run_episodes(planner_cls(), scenes, batch_size=4, metrics_fn=lambda log: {})]
+    batch = sorted((log for log, _ in run_episodes(planner_cls(), scenes, batch_size=4, metrics_fn=lambda log: {})),
+                   key=lambda log: log.index)  # lockstep episodes are handed out as they end
     for a, b in zip(single, batch):
         assert a.outcome is not Outcome.ERROR, a.error
         assert a.clipped_steps == 0  # commands are always within the limits

@@ -63,7 +63,7 @@ def test_lockstep_matches_sequential():
     from planners.simple import StraightToGoal
     scenes = [get_scene("random_crowd", i) for i in range(4)]
     seq = [m for _, m in run_episodes(StraightToGoal(), scenes, batch_size=1)]
-    lock = [m for _, m in run_episodes(StraightToGoal(), scenes, batch_size=4)]
+    lock = [m for _, m in sorted(run_episodes(StraightToGoal(), scenes, batch_size=4), key=lambda r: r[0].index)]
     for a, b in zip(seq, lock):
         assert a["success"] == b["success"] and a["num_steps"] == b["num_steps"]
 

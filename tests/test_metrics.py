@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pandas as pd
@@ -289,12 +290,15 @@ def rows(n, **over):
 def test_aggregate_sr_of_three_in_four_and_errors():
     df = rows(5, planner_label="a", success=[1, 1, 1, 0, 0], timeout=[0, 0, 0, 1, 0], error=[0, 0, 0, 0, 1],
               ttg=[10.0, 12.0, 14.0, 99.0, np.nan])
+    df.loc[4, "mean_d"] = 50.0  # the truncated log of the error stays out of the other metrics
     out = M.aggregate(df, ["planner_label"], n_boot=500)
     r = out.iloc[0]
-    assert r["sr"] == 75.0 and r["tr"] == 25.0 and r["cr"] == 0.0
+    # an error is a failed episode: SR + TR + CR + ER = 100 over all five
+    assert r["sr"] == 60.0 and r["tr"] == 20.0 and r["cr"] == 0.0 and r["er"] == 20.0
     assert r["ttg"] == pytest.approx(12.0)  # the timeout's 99 s is not a time to goal
-    assert r["n_episodes"] == 5 and r["n_errors"] == 1 and r["n_scenes"] == 4
-    assert r["sr_lo"] <= r["sr"] <= r["sr_hi"]
+    assert r["mean_d"] == pytest.approx(2.0)
+    assert r["n_episodes"] == 5 and r["n_errors"] == 1 and r["n_scenes"] == 5 and r["n_faults"] == 0
+    assert r["sr_lo"] <= r["sr"] <= r["sr_hi"] and r["er_lo"] <= r["er"] <= r["er_hi"]
 
 
 def test_aggregate_ci_contains_the_mean_and_is_deterministic():
@@ -350,8 +354,10 @@ def test_aggregate_keeps_nan_keys_and_validates():
         M.aggregate(df, ["nope"])
     with pytest.raises(ValueError, match="psb"):
         M.aggregate(df.drop(columns=["psb"]), ["planner_label"])
-    all_errors = M.aggregate(rows(2, planner_label="a", error=1.0), ["planner_label"], n_boot=50).iloc[0]
-    assert all_errors["n_errors"] == 2 and math.isnan(all_errors["sr"])
+    all_errors = M.aggregate(rows(2, planner_label="a", success=0.0, error=1.0), ["planner_label"],
+                             n_boot=50).iloc[0]
+    assert all_errors["n_errors"] == 2 and all_errors["sr"] == 0.0 and all_errors["er"] == 100.0
+    assert math.isnan(all_errors["mean_d"])
 
 
 # --- the compiled pass of episode_metrics against the NumPy definitions -----------------------
@@ -394,3 +400,173 @@ def test_episode_metrics_kernel_equals_the_numpy_definitions():
                 assert got[k] == pytest.approx(w, rel=1e-12, abs=1e-12), k
                 defined[k] += w != 0
     assert all(n > 0 for n in defined.values()), defined  # every metric was nonzero somewhere
+
+
+# --- non-finite logs -------------------------------------------------------------------------
+METRIC_FUNCTIONS = [M.mean_min_distance, M.personal_space_intrusion, M.passing_side_bias, M.ttc_infraction_rate,
+                    M.path_cutoff_rate, M.group_split_rate, M.outcome_flags, M.planner_latency, M.episode_metrics]
+
+
+@pytest.mark.parametrize("field,index", [("robot_states", (3, 0)), ("robot_states", (2, 3)),
+                                         ("ped_positions", (3, 1, 0)), ("ped_velocities", (0, 0, 1)),
+                                         ("actions", (4, 1))])
+@pytest.mark.parametrize("bad", [np.nan, np.inf, -np.inf])
+def test_non_finite_log_is_rejected_by_every_metric(field, index, bad):
+    T = 10
+    pos, th, v = straight_robot(T)
+    log = make_log(pos, th, v, peds=[ped((3.0, 1.0), (-0.5, 0.0), T), ped((5.0, -1.0), (-0.5, 0.0), T)])
+    arr = getattr(log, field).copy()
+    arr[index] = bad
+    setattr(log, field, arr)
+    for f in METRIC_FUNCTIONS:
+        with pytest.raises(ValueError, match=re.escape(f"EpisodeLog.{field}") + ".*" + re.escape(str(index))):
+            f(log)
+
+
+def test_only_the_first_bad_index_is_named_and_latency_may_be_nan():
+    T = 6
+    pos, th, v = straight_robot(T)
+    log = make_log(pos, th, v, peds=[ped((3.0, 1.0), (0.0, 0.0), T)], latency=[np.nan] * T)
+    m = M.episode_metrics(log)  # non-finite latencies are ignored by design
+    assert math.isnan(m["latency_median_ms"]) and m["mean_d"] > 0
+    log.ped_positions = log.ped_positions.copy()
+    log.ped_positions[4, 0, 1] = np.nan
+    log.ped_positions[2, 0, 0] = np.inf
+    with pytest.raises(ValueError, match=r"ped_positions has the non-finite value inf at index \(2, 0, 0\)"):
+        M.episode_metrics(log)
+    log.ped_positions = log.ped_positions.astype(object)
+    log.ped_positions[2, 0, 0] = "far"
+    with pytest.raises(ValueError, match="EpisodeLog.ped_positions: expected a numeric array, got dtype object"):
+        M.mean_min_distance(log)
+
+
+def test_kernel_refuses_non_finite_input_of_direct_callers():
+    from bench.metrics_kernel import social_metrics
+
+    T = 4
+    pos, th, v = straight_robot(T)
+    log = make_log(pos, th, v, peds=[ped((2.0, 1.0), (0.0, 0.0), T)])
+    rp, rv, pp, pv = (np.ascontiguousarray(a) for a in M._pre_action(log))
+    args = (M.HALL_INTIMATE, M.HALL_PERSONAL, M.HALL_SOCIAL, M.PSB_MIN_SPEED, math.cos(M.PSB_MAX_ANGLE),
+            M.TTC_THRESHOLD, M.CUTOFF_HORIZON, M.CUTOFF_MIN_SPEED, M.GROUP_MAX_SPEED_DIFF, M.GROUP_MIN_TOGETHER)
+    assert np.isfinite(social_metrics(rp, rv, pp, pv, *args)[0])
+    pp[1, 0, 0] = np.nan  # before the fix: MeanD from the other samples, PSI as if the NaN step were far
+    with pytest.raises(ValueError, match="non-finite pedestrian"):
+        social_metrics(rp, rv, pp, pv, *args)
+    rv[0, 1] = np.inf
+    with pytest.raises(ValueError, match="non-finite robot"):
+        social_metrics(rp, rv, pp.copy() * 0, pv, *args)
+
+
+class _ErrorPlanner:
+    """Drives straight, then fails at step ``fail_at``: raises (``mode`` "raise"), returns NaN ("nan"),
+    or raises in reset ("reset")."""
+
+    def __init__(self, mode, fail_at=3):
+        self.mode, self.fail_at = mode, fail_at
+
+    def reset(self, scene_info):
+        if self.mode == "reset":
+            raise RuntimeError("reset failed")
+        self.steps = 0
+
+    def act(self, obs):
+        self.steps += 1
+        if self.steps > self.fail_at:
+            if self.mode == "raise":
+                raise RuntimeError("planner exploded")
+            return float("nan"), 0.0
+        return 1.0, 0.0
+
+
+@pytest.mark.parametrize("mode", ["raise", "nan", "reset"])
+def test_errored_episodes_still_get_metrics(mode):
+    """A planner error ends the episode early (mark_error) with a finite log, so the finite check never fires."""
+    from bench.runner import run_episodes
+    from tests.helpers import make_scene
+
+    scene = make_scene(peds=[(3.0, 0.5, -0.5, 0.0), (4.0, -2.0, 0.0, 0.5)], suite="test", index=0, seed=0)
+    (log, m), = list(run_episodes(_ErrorPlanner(mode), [scene]))
+    assert log.outcome is Outcome.ERROR and m["error"] == 1.0
+    assert m["num_steps"] == (0.0 if mode == "reset" else 3.0)
+    again = M.episode_metrics(log)
+    assert all((math.isnan(a) and math.isnan(b)) or a == b for a, b in zip(m.values(), again.values()))
+
+
+# --- edge cases: known answers, the same from both paths ---------------------------------------
+def _edge_cases():
+    """(name, log, expected (MeanD, PSI, PSB, TCR, PCR, GSR)) for the edge cases of the social metrics."""
+    nan = float("nan")
+    cases = []
+    pos, th, v = straight_robot(8)
+    cases.append(("empty crowd", make_log(pos, th, v), (nan, 0.0, nan, 0.0, 0.0, nan)))
+    cases.append(("no action, one pedestrian",
+                  make_log(pos[:1], th, v, peds=[ped((1.0, 0.0), (-1.0, 0.0), T=0)], latency=[]), (nan,) * 6))
+    cases.append(("no action, empty crowd", make_log(pos[:1], th, v, latency=[]), (nan,) * 6))
+    # one step: robot at the origin driving +x at 1 m/s, a pedestrian at (1.2, 0.3) walking -x at 1 m/s.
+    # d = sqrt(1.53) > D_per; on its left (+1); TTC (2.4 - sqrt(2.4^2 - 4 c)) / 4 = 0.43 s; inside its corridor
+    pos1, th1, v1 = straight_robot(1)
+    cases.append(("one step", make_log(pos1, th1, v1, peds=[ped((1.2, 0.3), (-1.0, 0.0), T=1)]),
+                  (math.sqrt(1.53), 0.0, 1.0, 1.0, 1.0, nan)))
+    # a single pedestrian head-on at y = 0.6: closest at t = 15 (d = sqrt(0.61)), d < D_per at t = 14, 15;
+    # it misses by 0.6 > D_int (no TTC infraction) and the robot stays 0.6 m beside its corridor
+    T = 16
+    pos16, th16, v16 = straight_robot(T)
+    mean_d = sum(math.hypot(8.0 - 0.5 * t, 0.6) for t in range(T)) / T
+    cases.append(("single pedestrian", make_log(pos16, th16, v16, peds=[ped((8.0, 0.6), (-1.0, 0.0), T)]),
+                  (mean_d, 2 / 16, 1.0, 0.0, 0.0, nan)))
+    # a single pedestrian standing at (2, 1): d < D_per at t = 6, 7; nobody to pass, no corridor, misses by 1 m
+    mean_d = sum(math.hypot(2.0 - 0.25 * t, 1.0) for t in range(8)) / 8
+    cases.append(("single pedestrian at rest", make_log(pos, th, v, peds=[ped((2.0, 1.0), (0.0, 0.0), 8)]),
+                  (mean_d, 2 / 8, nan, 0.0, 0.0, nan)))
+    still = linear((0.0, 0.0), (0.0, 0.0), 4)
+    cases.append(("robot and pedestrian at rest", make_log(still, peds=[ped((1.0, 0.0), (0.0, 0.0), 4)]),
+                  (1.0, 1.0, nan, 0.0, 0.0, nan)))
+    # two pedestrians walking together at y = +-1 towards the robot: a group split on 6 of 20 steps
+    # (test_gsr_robot_between_the_pair_vs_beside_it), passed on either side (PSB 0), d < D_per at t = 9..12
+    T = 20
+    pos20, th20, v20 = straight_robot(T)
+    mean_d = sum(math.hypot(4.0 - 0.375 * t, 1.0) for t in range(T)) / T
+    pair = [ped((4.0, 1.0), (-0.5, 0.0), T), ped((4.0, -1.0), (-0.5, 0.0), T)]
+    cases.append(("two pedestrians moving together", make_log(pos20, th20, v20, peds=pair),
+                  (mean_d, 4 / 20, 0.0, 0.0, 0.0, 6 / 20)))
+    return cases
+
+
+SOCIAL_KEYS = ("mean_d", "psi", "psb", "tcr", "pcr", "gsr")
+
+
+def _assert_same(got: dict, want: dict):
+    for k in SOCIAL_KEYS:
+        if math.isnan(want[k]):
+            assert math.isnan(got[k]), (k, got[k])
+        else:
+            assert got[k] == pytest.approx(want[k], rel=1e-12, abs=1e-12), (k, got[k], want[k])
+
+
+@pytest.mark.parametrize("name,log,expected", _edge_cases(), ids=[c[0] for c in _edge_cases()])
+def test_edge_cases_known_answers_from_both_paths(name, log, expected):
+    want = dict(zip(SOCIAL_KEYS, expected))
+    _assert_same(_reference_social(log), want)  # the NumPy definitions
+    _assert_same(M.episode_metrics(log), want)  # the compiled pass
+
+
+@pytest.mark.parametrize("peds,groups", [
+    ((), None),  # empty crowd
+    ([(3.0, 0.4, -0.8, 0.0)], None),  # a single pedestrian, head-on
+    ([(2.5, 0.3, 0.0, 0.0)], None),  # a single pedestrian at rest
+    ([(4.0, 0.8, -0.6, 0.0), (4.0, -0.8, -0.6, 0.0)], [0, 0]),  # two walking together
+], ids=["empty crowd", "single pedestrian", "single pedestrian at rest", "group"])
+def test_simulated_edge_cases_agree(peds, groups):
+    from bench.runner import run_episodes
+    from planners.simple import StraightToGoal
+    from tests.helpers import make_scene
+
+    scene = make_scene(goal=(6.0, 0.0), peds=peds, groups=groups, suite="test", index=0, seed=0)
+    (log, m), = list(run_episodes(StraightToGoal(), [scene]))
+    assert log.num_steps > 1
+    _assert_same(m, _reference_social(log))
+    if len(peds) == 0:
+        assert math.isnan(m["mean_d"]) and m["psi"] == 0.0
+    else:
+        assert np.isfinite(m["mean_d"])

@@ -185,13 +185,27 @@ def test_write_report_produces_every_file(results, tmp_path, capsys):
     assert R.main([str(tmp_path / "missing")]) == 2
 
 
-def test_errors_are_counted_not_averaged(tmp_path):
+def test_errors_are_failures_in_every_table_and_the_pareto_legend(tmp_path):
     rows = fake_rows("orca", "orca", None, "random_crowd", 4, 1.0, 0.1)
     rows.loc[3, ["success", "error"]] = [0.0, 1.0]
     rows.loc[3, "outcome"] = "error"
+    rows.loc[3, "psi"] = 0.9  # the truncated log of an error stays out of the social means
+    rows["faults"] = [0, 2, 0, 0]
+    rows["fault_message"] = ["", "RuntimeError: solver failed", "", ""]
     write_job(tmp_path, "job", rows)
-    table = R.comparison_table(R.load_results(tmp_path), n_boot=N_BOOT)
-    assert table.iloc[0]["sr"] == 100.0 and table.iloc[0]["n_errors"] == 1 and table.iloc[0]["n_episodes"] == 4
+    df = R.load_results(tmp_path)
+    table = R.comparison_table(df, n_boot=N_BOOT)
+    r = table.iloc[0]
+    assert r["sr"] == 75.0 and r["er"] == 25.0 and r["sr"] + r["tr"] + r["cr"] + r["er"] == 100.0
+    assert r["n_errors"] == 1 and r["n_episodes"] == 4 and r["n_faults"] == 1
+    assert r["psi"] == pytest.approx(100.0 * rows.loc[:2, "psi"].mean())
+    md = R.to_markdown(table)
+    assert "ER (%)" in md.splitlines()[0] and "25.0" in md and "Faults" in md.splitlines()[0]
+    for t in (R.style_table(df, n_boot=N_BOOT), R.category_table(df, n_boot=N_BOOT)):
+        assert "ER (%)" in R.to_markdown(t).splitlines()[0]
+    assert R._with_errors("orca", [0.0, 25.0]) == "orca (ER 25.0%)" and R._with_errors("orca", [0.0]) == "orca"
+    summary = R.fault_summary(df)
+    assert "RuntimeError: solver failed" in summary and "| orca | random_crowd | 1 |" in summary
 
 
 def test_pareto_plot_and_trajectory_plot(results, tmp_path):
@@ -246,3 +260,57 @@ def test_trajectory_plot_without_the_shared_renderer(results, tmp_path, monkeypa
     monkeypatch.setattr(render, "draw_trajectory_distribution", None)
     traj = R.trajectory_distribution_plot(R.load_results(results), tmp_path / "t", "geometric", 0)
     assert len(traj) == 2 and all(p.stat().st_size > 0 for p in traj)
+
+
+# --- validation of the results files (bench.store's schema) -----------------------------------
+def test_a_file_merged_with_foreign_rows_is_one_line_error(results, tmp_path, capsys):
+    """Key columns plus a stray column, merged with a real row (what a lax resume used to write): refused with
+    one line instead of a TypeError deep in the tables."""
+    real = fake_rows("orca", "orca", None, "random_crowd", 1, 1.0, 0.1, config_hash="merged")
+    foreign = [{"suite": "random_crowd", "index": i, "seed": 0, "junk": 1.0} for i in range(1, 20)]
+    merged = pd.DataFrame(foreign + real.to_dict("records"))
+    path = results / "merged" / "episodes.parquet"
+    path.parent.mkdir()
+    merged.to_parquet(path, index=False)
+    with pytest.raises(ValueError, match=re.escape(f"{path}: column 'junk' is not an episodes column")):
+        R.load_results(results)
+    merged.drop(columns=["junk"]).to_parquet(path, index=False)
+    with pytest.raises(ValueError, match=re.escape(f"{path}: column 'planner' has a missing value in row 0")):
+        R.load_results(results)
+    assert R.main([str(results), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("error: ") and err.count("\n") == 1 and str(path) in err
+
+
+def test_rows_must_carry_the_hash_of_the_store_json_beside_them(results):
+    job = results / "sweep" / "orca"
+    (job / "store.json").write_text('{"config_hash": "orca-random_crowd", "version": 1}')
+    assert len(R.load_results(results)) == 130  # the rows carry it
+    (job / "store.json").write_text('{"config_hash": "something-else", "version": 1}')
+    with pytest.raises(ValueError, match=re.escape(f"{job / 'episodes.parquet'}: row 0 has config_hash 'orca-"
+                                                   f"random_crowd', but the config_hash in {job / 'store.json'}")):
+        R.load_results(results)
+    (job / "store.json").write_text('{"version": 1}')
+    with pytest.raises(ValueError, match=re.escape(f"{job / 'store.json'} has no config_hash")):
+        R.load_results(results)
+
+
+def test_bad_dtype_is_refused_naming_the_column(results):
+    rows = fake_rows("orca", "orca", None, "random_crowd", 3, 1.0, 0.1, config_hash="typed")
+    rows["index"] = rows["index"].astype(str)
+    write_job(results, "typed", rows)
+    with pytest.raises(ValueError, match=r"typed.episodes\.parquet: column 'index' has dtype .*expected an integer"):
+        R.load_results(results)
+
+
+def test_empty_files_and_fault_columns(results):
+    (results / "empty").mkdir()
+    fake_rows("orca", "orca", None, "random_crowd", 0, 1.0, 0.1).to_parquet(results / "empty" / "episodes.parquet")
+    df = R.load_results(results)
+    assert len(df) == 130 and (df["faults"] == 0).all() and (df["fault_message"] == "").all()  # older files
+    faulty = fake_rows("x", "x", None, "random_crowd", 2, 1.0, 0.1).assign(faults=[0, 4], fault_message=["", "boom"])
+    write_job(results, "faulty", faulty)
+    df = R.load_results(results)
+    x = df[df.planner == "x"].sort_values("index")
+    assert x["faults"].tolist() == [0.0, 4.0] and x["fault_message"].tolist() == ["", "boom"]
+    assert df["faults"].dtype == np.float64

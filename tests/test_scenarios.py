@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import collections
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -418,6 +419,7 @@ scenes:
       resolution: 0.5
       origin: [-1, -1]
       rows: ["########", "........", "........", "........"]
+      allow_outside: true
 """
     path = tmp_path / "mine.yaml"
     path.write_text(text)
@@ -561,3 +563,36 @@ def test_style_encounter_suites_are_distinct_streams():
     with pytest.raises(ValueError, match="known"):
         from envs.scenarios import style_encounters as SE
         SE.generate("training", 0)
+
+
+# --------------------------------------------------------------------------------------
+# the evaluator's suite configs (conf/suite) and ranges
+# --------------------------------------------------------------------------------------
+@pytest.mark.parametrize("name", list_suites())
+def test_every_builtin_suite_has_a_config(name):
+    """``suite=<name>`` works for every built-in suite; the unbounded ones get an explicit default range."""
+    from omegaconf import OmegaConf
+
+    from bench.evaluate import suite_indices
+
+    path = Path(__file__).resolve().parent.parent / "conf" / "suite" / f"{name}.yaml"
+    assert path.is_file(), f"suite={name} has no config {path.name}"
+    cfg = OmegaConf.load(path)
+    suite, indices = suite_indices(cfg)
+    assert suite == name and len(indices) == (suite_size(name) or 100)
+
+
+@pytest.mark.parametrize("key,value", [("stop", 3.5), ("start", 1.5), ("stop", "abc"), ("stop", True),
+                                       ("start", False), ("stop", 3.0)])
+def test_suite_range_rejects_non_integer_bounds(key, value):
+    from omegaconf import OmegaConf
+
+    from bench.evaluate import suite_range
+
+    cfg = OmegaConf.create({"name": "random_crowd", "start": 0, "stop": 10, key: value})
+    allowed = r"must be an integer scene index \(0 <= start < stop <= 500"
+    with pytest.raises(ValueError, match=rf"suite\.{key} = .*{allowed}"):
+        suite_range(cfg)
+    unbounded = OmegaConf.create({"name": "training", "start": 0, "stop": 10, key: value})
+    with pytest.raises(ValueError, match=rf"suite\.{key} = .*integer.*unbounded"):
+        suite_range(unbounded)

@@ -125,6 +125,7 @@ class ValueNetworkPlanner(Planner):
     """CADRL / LSTM-RL / SARL / RGL behind the planner interface (see the module docstring)."""
 
     supports_batch = True
+    supports_refill = True
 
     def __init__(self, model: str = "sarl", checkpoint: Optional[str] = None, slots: int = 10, threads: int = 1):
         if model not in MODELS:
@@ -162,9 +163,13 @@ class ValueNetworkPlanner(Planner):
         self._infos = {None: scene_info}
 
     def reset_batch(self, scene_infos: Sequence[SceneInfo]) -> None:
+        """Start the episodes of ``scene_infos``; episodes already running keep theirs (refills)."""
         for info in scene_infos:
             self._check_dt(info)
-        self._infos = {info.episode_id: info for info in scene_infos}
+        self._infos.update({info.episode_id: info for info in scene_infos})
+
+    def end_episode(self, episode_id) -> None:
+        self._infos.pop(episode_id, None)
 
     def act(self, obs: Observation) -> tuple[float, float]:
         return self._act([obs], [self._infos[None]])[0]

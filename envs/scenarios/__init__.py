@@ -20,6 +20,10 @@ name                      size     module
                                    on the robot's way, for the group axis's demonstrations)
 ``yaml:<path>``           file     :mod:`envs.scenarios.yaml_suite` (a user's own scenes)
 ========================  =======  ======================================================
+
+The evaluator picks a suite with ``suite=<name>`` (``conf/suite/<name>.yaml``; the unbounded
+streams default to scenes 0-99) or ``suite=yaml:<path>``; ``docs/scenes.md`` describes the suites
+and the YAML format for users.
 """
 
 from __future__ import annotations

@@ -31,13 +31,21 @@ Format (all lengths in metres, world frame, angles in radians)::
           # or boxes [x0, y0, x1, y1] on a grid of `shape: [rows, cols]`:
           # shape: [100, 100]
           # rectangles: [[1.0, 1.0, 2.0, 3.0]]
+          allow_outside: false     # default: every position and goal must lie on the grid (see below)
         meta: {source: "my lab"}   # optional mapping of plain values
 
 A file may also be a bare list of scenes.  Every scene is validated by
-:class:`envs.types.Scene` (no start or goal in a wall, no overlapping agents);
-errors name the scene position and the key.  :func:`dump_yaml_suite` writes
-scenes in this format (``rows`` pictures) so that loading them back gives the
-same scenes (``suite`` becomes ``"yaml:<path>"``).
+:class:`envs.types.Scene` (no overlapping agents) and, when it has a map, every
+robot start and goal and every pedestrian position and goal must lie in a free
+cell of the grid: a point in a wall is always an error, a point off the grid is
+an error unless ``allow_outside: true`` (the world beyond the grid is then free
+space, as in the built-in ``training`` maps), because a typo in a coordinate
+otherwise only shows as an episode that times out.  :func:`load_yaml_suite`
+checks every scene and reports all the broken ones at once, one line each,
+naming the scene position and the key.  :func:`dump_yaml_suite` writes scenes
+in this format (``rows`` pictures, ``allow_outside`` where a point lies off the
+grid) so that loading them back gives the same scenes (``suite`` becomes
+``"yaml:<path>"``).
 """
 
 from __future__ import annotations
@@ -54,7 +62,7 @@ from envs.types import DEFAULT_RADIUS, OccupancyMap, Scene
 _SCENE_KEYS = {"name", "category", "seed", "robot", "pedestrians", "map", "meta"}
 _ROBOT_KEYS = {"start", "goal", "speed", "omega", "radius"}
 _PED_KEYS = {"position", "velocity", "goal", "pref_speed", "radius", "group"}
-_MAP_KEYS = {"resolution", "origin", "rows", "shape", "rectangles"}
+_MAP_KEYS = {"resolution", "origin", "rows", "shape", "rectangles", "allow_outside"}
 _OCCUPIED = {"#": True, "1": True, ".": False, "0": False}
 DEFAULT_GOAL_HORIZON = 30.0
 
@@ -115,6 +123,8 @@ def _pedestrian(where: str, spec: dict) -> tuple:
 
 def _occupancy(where: str, spec: dict) -> OccupancyMap:
     _check_keys(where, spec, _MAP_KEYS)
+    if not isinstance(spec.get("allow_outside", False), bool):
+        raise ValueError(f"{where}.allow_outside: expected true or false, got {spec['allow_outside']!r}")
     if "resolution" not in spec:
         raise ValueError(f"{where}: missing required key 'resolution'")
     res = float(spec["resolution"])
@@ -147,6 +157,27 @@ def _occupancy(where: str, spec: dict) -> OccupancyMap:
         raise ValueError(f"{where}: {err}") from None
 
 
+def _on_grid(occ: OccupancyMap, point: np.ndarray) -> bool:
+    row, col = occ.world_to_cell(point[None, :])
+    return bool(0 <= row[0] < occ.grid.shape[0] and 0 <= col[0] < occ.grid.shape[1])
+
+
+def _check_on_map(occ: OccupancyMap, points: list, allow_outside: bool) -> None:
+    """Reject a ``(key, point, hint)`` in a wall, or off the grid unless ``allow_outside``; the first one raises."""
+    x0, y0 = occ.origin
+    x1, y1 = x0 + occ.grid.shape[1] * occ.resolution, y0 + occ.grid.shape[0] * occ.resolution
+    for key, point, hint in points:
+        shown = np.round(point, 3).tolist()
+        if not _on_grid(occ, point):
+            if not allow_outside:
+                raise ValueError(f"{key}: {hint}{shown} is outside the map (x in [{x0:g}, {x1:g}), y in "
+                                 f"[{y0:g}, {y1:g})); move it onto the grid, or set map.allow_outside: true "
+                                 f"if the world beyond the grid is meant to be free space")
+        elif occ.is_occupied(point[None, :])[0]:
+            raise ValueError(f"{key}: {hint}{shown} lies inside a wall (an occupied map cell); "
+                             f"positions and goals must be in free cells")
+
+
 def scene_from_dict(spec: dict, position: int, suite: str) -> Scene:
     """One Scene from its YAML mapping (``position`` = index in the file)."""
     where = f"scenes[{position}]"
@@ -171,10 +202,20 @@ def scene_from_dict(spec: dict, position: int, suite: str) -> Scene:
     seed = spec.get("seed", position)
     if isinstance(seed, bool) or not isinstance(seed, int):
         raise ValueError(f"{where}.seed: expected an integer, got {seed!r}")
+    start = _vector(f"{where}.robot.start", robot["start"], 3)
+    goal = _vector(f"{where}.robot.goal", robot["goal"], 2)
+    occupancy = _occupancy(f"{where}.map", spec["map"]) if spec.get("map") is not None else None
+    if occupancy is not None:
+        points = [(f"{where}.robot.start", start[:2], ""), (f"{where}.robot.goal", goal, "")]
+        for i, (ped, ped_spec) in enumerate(zip(peds, peds_spec)):
+            points.append((f"{where}.pedestrians[{i}].position", ped[0], ""))
+            hint = "" if "goal" in ped_spec else f"the default goal (position + velocity * {DEFAULT_GOAL_HORIZON:g} s) "
+            points.append((f"{where}.pedestrians[{i}].goal", ped[2], hint))
+        _check_on_map(occupancy, points, bool(spec["map"].get("allow_outside", False)))
     try:
         return Scene(
-            robot_start=_vector(f"{where}.robot.start", robot["start"], 3),
-            goal=_vector(f"{where}.robot.goal", robot["goal"], 2),
+            robot_start=start,
+            goal=goal,
             ped_positions=np.array([p[0] for p in peds]).reshape(n, 2),
             ped_velocities=np.array([p[1] for p in peds]).reshape(n, 2),
             ped_goals=np.array([p[2] for p in peds]).reshape(n, 2),
@@ -184,7 +225,7 @@ def scene_from_dict(spec: dict, position: int, suite: str) -> Scene:
             robot_speed=float(robot.get("speed", 0.0)),
             robot_omega=float(robot.get("omega", 0.0)),
             robot_radius=float(robot.get("radius", DEFAULT_RADIUS)),
-            occupancy=_occupancy(f"{where}.map", spec["map"]) if spec.get("map") is not None else None,
+            occupancy=occupancy,
             category=str(spec.get("category", "yaml")),
             suite=suite,
             index=position,
@@ -202,7 +243,10 @@ def _read(path) -> list:
     if not path.is_file():
         raise ValueError(f"YAML suite file {str(path)!r} does not exist")
     with open(path, "r", encoding="utf-8") as fh:
-        data = yaml.safe_load(fh)
+        try:
+            data = yaml.safe_load(fh)
+        except yaml.YAMLError as err:
+            raise ValueError(f"{path}: not a valid YAML file: {' '.join(str(err).split())}") from None
     if isinstance(data, list):
         return data
     if isinstance(data, dict):
@@ -220,9 +264,23 @@ def _read(path) -> list:
 
 
 def load_yaml_suite(path) -> list[Scene]:
-    """All scenes of a YAML suite file (format in the module docstring); ``suite = "yaml:<path>"``."""
+    """All scenes of a YAML suite file (format in the module docstring); ``suite = "yaml:<path>"``.
+
+    Every scene is checked before any is returned; a ValueError lists every broken scene, one line each
+    (``scenes[<i>].<key>: <what is wrong>``), so that a file is fixed in one pass rather than one error a run.
+    """
     suite = f"yaml:{path}"
-    return [scene_from_dict(spec, i, suite) for i, spec in enumerate(_read(path))]
+    specs = _read(path)
+    scenes, errors = [], []
+    for i, spec in enumerate(specs):
+        try:
+            scenes.append(scene_from_dict(spec, i, suite))
+        except ValueError as err:
+            errors.append(" ".join(str(err).split()))
+    if errors:
+        raise ValueError(f"YAML suite file {str(path)!r}: {len(errors)} of {len(specs)} scenes are invalid:\n"
+                         + "\n".join(f"  {e}" for e in errors))
+    return scenes
 
 
 def yaml_suite_size(path) -> int:
@@ -266,6 +324,9 @@ def scene_to_dict(scene: Scene) -> dict:
         occ = scene.occupancy
         out["map"] = {"resolution": float(occ.resolution), "origin": list(occ.origin),
                       "rows": ["".join("#" if v else "." for v in row) for row in occ.grid[::-1]]}
+        points = [scene.robot_start[:2], scene.goal, *scene.ped_positions, *scene.ped_goals]
+        if not all(_on_grid(occ, np.asarray(p, dtype=np.float64)) for p in points):
+            out["map"]["allow_outside"] = True
     meta = dict(scene.meta)
     if "name" in meta:
         out["name"] = str(meta.pop("name"))

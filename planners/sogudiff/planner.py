@@ -110,11 +110,20 @@ def _to_world(obs: Observation, xy_ego: np.ndarray) -> np.ndarray:
     return obs.position + np.asarray(xy_ego) @ np.array([[c, s], [-s, c]])
 
 
+def _reported(info: dict) -> dict:
+    """The step diagnostics handed to the benchmark: the float entries and the ``fault`` message, if any."""
+    out = {k: v for k, v in info.items() if isinstance(v, float)}
+    if info.get("fault"):
+        out["fault"] = str(info["fault"])
+    return out
+
+
 class SoGuDiffPlanner(Planner):
     """The SoGuDiff planner; see the module docstring."""
 
     metadata = PlannerMetadata(name="sogudiff", kinematics="unicycle", stochastic=True)
     supports_batch = True
+    supports_refill = True
 
     def __init__(self, checkpoint: Optional[str] = None, style=(0.0, 0.0, 0.0, 0.0), style_weight=5.0,
                  scene_weight: float = 1.0, guidance_mode: str = "per_axis", normalize_weights: bool = True,
@@ -148,6 +157,7 @@ class SoGuDiffPlanner(Planner):
         self.projection = FeasibilityProjection(ProjectionConfig(**(projection or {})))
         self._episodes: dict[Any, _EpisodeState] = {}
         self._last_id: Any = None
+        self._last_state: Optional[_EpisodeState] = None
         self._info: dict = {}
 
     # -- configuration ------------------------------------------------------------------------
@@ -188,13 +198,19 @@ class SoGuDiffPlanner(Planner):
 
     # -- episodes -----------------------------------------------------------------------------
     def reset(self, scene_info: SceneInfo) -> None:
+        self._episodes = {}
         self.reset_batch([scene_info])
         self._last_id = scene_info.episode_id
 
     def reset_batch(self, scene_infos: Sequence[SceneInfo]) -> None:
-        self._episodes = {si.episode_id: _EpisodeState(seed=int(si.seed)) for si in scene_infos}
+        """Start the episodes of ``scene_infos``; episodes already running keep their state (refills)."""
+        self._episodes.update({si.episode_id: _EpisodeState(seed=int(si.seed)) for si in scene_infos})
         self._limits = scene_infos[0].limits
         self._dt = scene_infos[0].dt
+
+    def end_episode(self, episode_id) -> None:
+        """Forget a finished lockstep episode."""
+        self._episodes.pop(episode_id, None)
 
     def act(self, obs: Observation) -> tuple[float, float]:
         return self.act_batch([obs], [self._last_id])[0]
@@ -205,19 +221,21 @@ class SoGuDiffPlanner(Planner):
         cond = observation_conditioning(observations)
         style = np.repeat(self.style[None, :].astype(np.float32), B, axis=0)
         states = [self._episodes.setdefault(eid, _EpisodeState(seed=self.base_seed)) for eid in episode_ids]
-        seed = int((self.base_seed * 7919 + sum(st.seed * 31 + st.step for st in states)) % (2**31 - 1))
+        # each episode's noise comes from its own seed and step: the same sample path in any batch
+        seeds = [[self.base_seed, st.seed, st.step] for st in states]
         sample_error = ""
         try:
-            candidates = np.asarray(self.sampler.sample(cond, style, seed=seed), dtype=np.float64)  # [B,N,32,2]
+            candidates = np.asarray(self.sampler.sample(cond, style, seed=seeds), dtype=np.float64)  # [B,N,32,2]
         except Exception as exc:  # never raise out of act: controlled stop below
             candidates, sample_error = None, f"{type(exc).__name__}: {exc}"
         t_sample = (time.perf_counter() - t0) / B
 
         actions = [self._finish_step(b, obs, st, candidates, sample_error, t_sample)
                    for b, (obs, st) in enumerate(zip(observations, states))]
-        self._info = {k: v for k, v in states[-1].info.items() if isinstance(v, float)} if states else {}
+        self._info = _reported(states[-1].info) if states else {}
         if states:
             self._last_id = episode_ids[-1]
+            self._last_state = states[-1]
         return actions
 
     def _finish_step(self, b: int, obs: Observation, st: "_EpisodeState", candidates, sample_error: str,
@@ -311,17 +329,27 @@ class SoGuDiffPlanner(Planner):
         return np.column_stack([ref, theta, np.clip(v, 0.0, 1.0), np.clip(omega, -math.pi, math.pi)])
 
     # -- diagnostics ------------------------------------------------------------------------------
+    def startup_note(self) -> str:
+        """What the first step waits for, shown by the evaluator's progress bar."""
+        backend = self._sampler_kwargs["backend"]
+        if backend == "bf16":
+            return "torch.compile of the bfloat16 sampler (about 20 s per new batch size)"
+        if backend == "fused":
+            return "loading the fused sampler's numba kernels (compiled once per machine, then cached)"
+        return f"building the {backend} sampler"
+
     def step_info(self) -> dict:
         return dict(self._info)
 
     def step_info_for(self, episode_id) -> dict:
         st = self._episodes.get(episode_id)
-        return {} if st is None else {k: v for k, v in st.info.items() if isinstance(v, float)}
+        return {} if st is None else _reported(st.info)
 
     def last_plan(self) -> Optional[np.ndarray]:
-        st = self._episodes.get(self._last_id)
+        """The world-frame plan of the last episode stepped (kept after that episode ends)."""
+        st = self._last_state
         return None if st is None else st.plan_world
 
     def last_candidates(self) -> Optional[np.ndarray]:
-        st = self._episodes.get(self._last_id)
+        st = self._last_state
         return None if st is None else st.candidates_world

@@ -464,15 +464,26 @@ def _k_norm_act(x, g, b, scale, shift, act, eps):
     return out.reshape((m_, l_, c_))
 
 @_njit
-def _k_conv(x, w, b, k, stride):
+def _k_dot(a, w, scenes):
+    """``a @ w`` as one matrix product per scene (``a``'s rows split into ``scenes`` equal blocks): a row's
+    result then depends only on its own scene, bit for bit, whatever the batch size."""
+    rows = a.shape[0] // scenes
+    out = np.empty((a.shape[0], w.shape[1]), dtype=np.float32)
+    for s in range(scenes):
+        out[s * rows:(s + 1) * rows] = np.dot(a[s * rows:(s + 1) * rows], w)
+    return out
+
+@_njit
+def _k_conv(x, w, b, k, stride, scenes):
     """Zero-padded 1-D convolution over time of ``x [M, L, C]``; ``w [C, k*Co]`` holds the taps side by
-    side.  Stride 1: one matrix product for all taps, then a shifted sum; stride 2: im2col."""
+    side.  Stride 1: one matrix product for all taps, then a shifted sum; stride 2: im2col.  The
+    products run per scene (:func:`_k_dot`)."""
     m_, l_, c_ = x.shape
     pad = k // 2
     co = w.shape[1] // k
     x2 = x.reshape((m_ * l_, c_))
     if stride == 1:
-        y = np.dot(x2, w)
+        y = _k_dot(x2, w, scenes)
         out = np.empty((m_ * l_, co), dtype=np.float32)
         for m in range(m_):
             base = m * l_
@@ -504,7 +515,7 @@ def _k_conv(x, w, b, k, stride):
         for c in range(c_):
             for q in range(co):
                 wt[j * c_ + c, q] = w[c, j * co + q]
-    out = np.dot(u, wt)
+    out = _k_dot(u, wt, scenes)
     for r in range(out.shape[0]):
         for c in range(co):
             out[r, c] += b[0, c]
@@ -521,11 +532,11 @@ def _k_expand(h, s_, v_, n_):
     return out
 
 @_njit
-def _k_attention(h, g, b, wq, wo, bo, heads, keys, values, bias, group):
+def _k_attention(h, g, b, wq, wo, bo, heads, keys, values, bias, group, scenes):
     """``h + Out(softmax(Q K + bias) V)`` with ``Q = LN(h) Wq``; ``group`` rows share a token set."""
     m_, l_, c_ = h.shape
-    q = np.dot(_k_norm_act(h, g, b, np.empty(0, np.float32), np.empty(0, np.float32), False, 1e-5)
-               .reshape((m_ * l_, c_)), wq)
+    q = _k_dot(_k_norm_act(h, g, b, np.empty(0, np.float32), np.empty(0, np.float32), False, 1e-5)
+               .reshape((m_ * l_, c_)), wq, scenes)
     sets = m_ // group
     q3 = q.reshape((sets, group * l_, c_))
     dh = c_ // heads
@@ -558,7 +569,7 @@ def _k_attention(h, g, b, wq, wo, bo, heads, keys, values, bias, group):
                 o[r] = oh
             else:
                 o[r, :, hd * dh:(hd + 1) * dh] = oh
-    out = np.dot(o.reshape((m_ * l_, c_)), wo).reshape((m_, l_, c_))
+    out = _k_dot(o.reshape((m_ * l_, c_)), wo, scenes).reshape((m_, l_, c_))
     for m in range(m_):
         for t in range(l_):
             for c in range(c_):
@@ -574,7 +585,7 @@ def _k_sample(x0, flat, table, plan, io, first_attention, film, time_terms, c_x,
     n_tok = bias.shape[1]
     sets = s_ * v_
     for step in range(c_x.shape[0]):
-        h = _k_conv(x, _k_weight(flat, table, io[0]), _k_weight(flat, table, io[1]), io[6], 1)
+        h = _k_conv(x, _k_weight(flat, table, io[0]), _k_weight(flat, table, io[1]), io[6], 1, s_)
         skips = [h]
         skips.pop()
         attn_i = 0
@@ -590,7 +601,7 @@ def _k_sample(x0, flat, table, plan, io, first_attention, film, time_terms, c_x,
                 k = plan[p, 15]
                 a = _k_norm_act(h, _k_weight(flat, table, plan[p, 1]), _k_weight(flat, table, plan[p, 2]), empty, empty,
                              True, 1e-5)
-                a = _k_conv(a, _k_weight(flat, table, plan[p, 3]), _k_weight(flat, table, plan[p, 4]), k, 1)
+                a = _k_conv(a, _k_weight(flat, table, plan[p, 3]), _k_weight(flat, table, plan[p, 4]), k, 1, s_)
                 tt = time_terms[step, plan[p, 13]]
                 co = a.shape[2]
                 if film:
@@ -603,9 +614,9 @@ def _k_sample(x0, flat, table, plan, io, first_attention, film, time_terms, c_x,
                                 a[m, t, c] += tt[0, c]
                     a = _k_norm_act(a, _k_weight(flat, table, plan[p, 5]), _k_weight(flat, table, plan[p, 6]), empty,
                                  empty, True, 1e-5)
-                a = _k_conv(a, _k_weight(flat, table, plan[p, 7]), _k_weight(flat, table, plan[p, 8]), k, 1)
+                a = _k_conv(a, _k_weight(flat, table, plan[p, 7]), _k_weight(flat, table, plan[p, 8]), k, 1, s_)
                 if plan[p, 9] >= 0:
-                    a += _k_conv(h, _k_weight(flat, table, plan[p, 9]), _k_weight(flat, table, plan[p, 10]), 1, 1)
+                    a += _k_conv(h, _k_weight(flat, table, plan[p, 9]), _k_weight(flat, table, plan[p, 10]), 1, 1, s_)
                 else:
                     a += h
                 if plan[p, 14] == 1:
@@ -620,10 +631,10 @@ def _k_sample(x0, flat, table, plan, io, first_attention, film, time_terms, c_x,
                 values = kflat[rk[1]:rk[1] + sets * c * n_tok].reshape((sets, heads, n_tok, dh))
                 h = _k_attention(h, _k_weight(flat, table, plan[p, 1]), _k_weight(flat, table, plan[p, 2]),
                               _k_weight(flat, table, plan[p, 3]), _k_weight(flat, table, plan[p, 4]),
-                              _k_weight(flat, table, plan[p, 5]), heads, keys, values, bias, h.shape[0] // sets)
+                              _k_weight(flat, table, plan[p, 5]), heads, keys, values, bias, h.shape[0] // sets, s_)
                 attn_i += 1
             elif op == 3:
-                h = _k_conv(h, _k_weight(flat, table, plan[p, 1]), _k_weight(flat, table, plan[p, 2]), 3, 2)
+                h = _k_conv(h, _k_weight(flat, table, plan[p, 1]), _k_weight(flat, table, plan[p, 2]), 3, 2, s_)
             elif op == 4:
                 up = np.empty((h.shape[0], 2 * h.shape[1], h.shape[2]), dtype=np.float32)
                 for m in range(h.shape[0]):
@@ -632,9 +643,9 @@ def _k_sample(x0, flat, table, plan, io, first_attention, film, time_terms, c_x,
                         up[m, 2 * t + 1] = h[m, t]
                 h = up
                 if plan[p, 1] >= 0:
-                    h = _k_conv(h, _k_weight(flat, table, plan[p, 1]), _k_weight(flat, table, plan[p, 2]), 3, 1)
+                    h = _k_conv(h, _k_weight(flat, table, plan[p, 1]), _k_weight(flat, table, plan[p, 2]), 3, 1, s_)
         a = _k_norm_act(h, _k_weight(flat, table, io[2]), _k_weight(flat, table, io[3]), empty, empty, True, 1e-5)
-        e = _k_conv(a, _k_weight(flat, table, io[4]), _k_weight(flat, table, io[5]), io[6], 1)
+        e = _k_conv(a, _k_weight(flat, table, io[4]), _k_weight(flat, table, io[5]), io[6], 1, s_)
         for s in range(s_):
             for n in range(n_):
                 row = s * n_ + n
@@ -694,6 +705,28 @@ def fused_kernels():
     return _k_sample
 
 
+def scene_context(graph: SamplerGraph, feeds: dict):
+    """The cross-attention K/V and key bias of every scene of a batch, each scene encoded on its own.
+
+    One encoder call per scene costs a little batching, but a scene's context is then bit for bit the
+    same in any batch (a batched matrix product may round the same row differently at another batch
+    size), so an episode's samples do not depend on its batch-mates.
+    """
+    v = graph.v
+    t = {k: torch.from_numpy(feeds[k]) for k in _INPUTS}
+    style = t["style"][graph.index]
+    zero = torch.zeros(v, dtype=graph.index.dtype)
+    kvs, biases = [], []
+    for b in range(graph.b):
+        rows = slice(b * v, (b + 1) * v)
+        cond = {k: t[k][b:b + 1] for k in _INPUTS[:6]}
+        kv, bias = graph.model.context_cache(cond, style[rows], graph.scene_keep[rows], graph.style_keep[rows], zero)
+        kvs.append(kv)
+        biases.append(bias)
+    kv = [(torch.cat([s[i][0] for s in kvs]), torch.cat([s[i][1] for s in kvs])) for i in range(len(kvs[0]))]
+    return kv, torch.cat(biases)
+
+
 class _FusedRunner:
     """Encoder and K/V in torch (once per call), then the numba kernel for the whole DDIM loop."""
 
@@ -706,9 +739,7 @@ class _FusedRunner:
         # one thread: at these sizes a second OpenMP thread only adds synchronisation, and on a busy
         # 2-core machine it made the encoder ~100x slower (spin-waiting on a descheduled thread)
         with torch_threads(1), torch.inference_mode():
-            t = {k: torch.from_numpy(feeds[k]) for k in _INPUTS}
-            cond = {k: t[k] for k in _INPUTS[:6]}
-            kv, bias = g.model.context_cache(cond, t["style"][g.index], g.scene_keep, g.style_keep, g.index)
+            kv, bias = scene_context(g, feeds)
         parts, table, off = [], [], 0
         for k, v in kv:
             kk, vv = k.numpy().ravel(), v.numpy().ravel()
