@@ -49,7 +49,8 @@ METRIC_DISPLAY = {
 KEY_DISPLAY = {"planner_label": "Planner", "planner": "Planner", "suite": "Suite", "category": "Category",
                "style_prox": "prox", "style_pass": "pass", "style_yield": "yield", "style_group": "group"}
 #: Which way is better, for the comparison and category tables.
-BEST_DIRECTION = {"sr": "max", "tr": "min", "cr": "min", "er": "min", "ttg": "min", "pl": "min", "mean_d": "max", "psi": "min"}
+BEST_DIRECTION = {"sr": "max", "tr": "min", "cr": "min", "er": "min", "ttg": "min", "pl": "min", "mean_d": "max",
+                  "psi": "min"}
 
 COMPARISON_METRICS = ["sr", "tr", "cr", "er", "ttg", "pl", "mean_d", "psi"]
 STYLE_METRICS = ["sr", "tr", "cr", "er", "mean_d", "psb", "tcr", "pcr", "gsr"]

@@ -173,7 +173,8 @@ def test_refill_keeps_the_lockstep_batch_full():
 def test_episode_seed_is_a_function_of_the_episode_alone():
     a, b = get_scene("geometric", 3), get_scene("geometric_100", 3)
     assert episode_seed(0, a) == episode_seed(0, get_scene("geometric", 3))
-    assert len({episode_seed(0, a), episode_seed(1, a), episode_seed(0, b), episode_seed(0, get_scene("geometric", 4))}) == 4
+    seeds = {episode_seed(0, a), episode_seed(1, a), episode_seed(0, b), episode_seed(0, get_scene("geometric", 4))}
+    assert len(seeds) == 4
     assert 0 <= episode_seed(2**40, a) < 2**31
 
 
