@@ -28,7 +28,7 @@ import numpy as np
 import pandas as pd
 
 from bench.metrics import AGGREGATE_METRICS, METRIC_COLUMNS, SOCIAL_METRICS, aggregate
-from bench.store import REQUIRED_COLUMNS, load_episodes, read_store_hash  # noqa: F401 (REQUIRED_COLUMNS re-exported)
+from bench.store import REQUIRED_COLUMNS, read_job  # noqa: F401 (REQUIRED_COLUMNS re-exported)
 
 STYLE_COLUMNS = ["style_prox", "style_pass", "style_yield", "style_group"]
 #: Columns a results file must have (the schema is bench.store's); the optional ones are filled in when missing:
@@ -59,13 +59,14 @@ CATEGORY_METRICS = ["sr", "cr", "er", "ttg", "mean_d", "psi", "psb", "tcr", "pcr
 
 # --- loading ---------------------------------------------------------------------------------
 def load_results(root) -> pd.DataFrame:
-    """Concatenate every ``episodes.parquet`` under ``root`` (recursively).
+    """Concatenate the rows of every job directory under ``root`` (recursively): each directory holding an
+    ``episodes.parquet`` or an ``episodes.journal`` (the rows of a job killed before its last rewrite).
 
-    Each file is validated as the store validates it on a rerun
-    (:func:`bench.store.load_episodes`: every column of the schema of the kind it
-    should have, :data:`REQUIRED_COLUMNS` present) and, when a ``store.json`` is
-    beside it, every row must carry its ``config_hash``; a file that cannot be
-    read or fails raises ValueError naming the file and the first mismatch.
+    Each job is read as the store reads it on a rerun (:func:`bench.store.read_job`:
+    every column of the schema of the kind it should have, :data:`REQUIRED_COLUMNS`
+    present and, when a ``store.json`` is beside it, every row carrying its
+    ``config_hash``); a file that cannot be read or fails raises ValueError naming
+    the file and the first mismatch.
     Missing optional columns are filled (:data:`OPTIONAL_COLUMNS`: category "",
     style NaN, faults 0, ...); a ``source_dir`` column holds the directory each
     row was read from (where its ``logs/`` live even if the results were moved).
@@ -75,18 +76,16 @@ def load_results(root) -> pd.DataFrame:
     root = Path(root)
     if not root.is_dir():
         raise ValueError(f"results directory {str(root)!r} does not exist or is not a directory")
-    files = sorted(root.rglob("episodes.parquet"))
-    if not files:
+    job_dirs = sorted({p.parent for pattern in ("episodes.parquet", "episodes.journal") for p in root.rglob(pattern)})
+    if not job_dirs:
         raise ValueError(f"no episodes.parquet found under {str(root)!r}")
     frames = []
-    for path in files:
-        stored_hash = read_store_hash(path.parent)
-        frame = load_episodes(path, stored_hash, hash_source=f"the config_hash in {path.parent / 'store.json'}")
-        frame = frame.copy()
+    for job_dir in job_dirs:
+        frame = read_job(job_dir).copy()
         for col, default in OPTIONAL_COLUMNS.items():
             if col not in frame.columns:
                 frame[col] = default
-        frame["source_dir"] = str(path.parent)
+        frame["source_dir"] = str(job_dir)
         if len(frame):
             frames.append(frame)
     if not frames:

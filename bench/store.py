@@ -5,7 +5,7 @@ Layout of a job directory::
     config.yaml          the resolved job config (planner, suite range, env, run)
     store.json           {"config_hash": ..., "version": 1}
     episodes.parquet     one row per finished episode, sorted by (suite, index, seed)
-    episodes.journal     rows added since the last rewrite of episodes.parquet (JSON lines)
+    episodes.journal     rows added since the last rewrite of episodes.parquet (JSON lines; removed at the end)
     logs/<suite>_<index>_<seed>.npz   optional per-episode EpisodeLogs (run.save_logs=true)
 
 Rows are keyed by ``(suite, index, seed)``.  Each row is appended to the journal
@@ -224,6 +224,33 @@ def load_episodes(path, config_hash: Optional[str] = None, hash_source: str = "t
     return frame
 
 
+def read_job(job_dir) -> pd.DataFrame:
+    """Every stored row of one job directory, for readers (the report): ``episodes.parquet`` and the rows of
+    ``episodes.journal`` that a killed job had not yet rewritten into it, each validated (against the
+    ``store.json`` hash when there is one) and merged as a rerun would merge them (a successful row of a key
+    wins over an error row).  Writes nothing."""
+    job_dir = Path(job_dir)
+    stored_hash = read_store_hash(job_dir)
+    source = f"the config_hash in {job_dir / 'store.json'}"
+    frames = []
+    parquet = job_dir / "episodes.parquet"
+    if parquet.exists():
+        frames.append(load_episodes(parquet, stored_hash, hash_source=source))
+    journaled = read_journal(job_dir / "episodes.journal")
+    if journaled:
+        extra = pd.DataFrame(journaled)
+        validate_episodes(extra, job_dir / "episodes.journal", stored_hash, hash_source=source)
+        frames.append(extra)
+    if not frames:
+        raise EpisodesFileError(f"{job_dir}: no episodes.parquet or episodes.journal")
+    if len(frames) == 1:
+        return frames[0]
+    df = pd.concat(frames, ignore_index=True)
+    error_last = (df["outcome"] == Outcome.ERROR.value).to_numpy().argsort(kind="stable")
+    return df.iloc[error_last].drop_duplicates(list(KEY_COLUMNS), keep="first").sort_values(
+        list(KEY_COLUMNS), kind="stable").reset_index(drop=True)
+
+
 # --- store.json ----------------------------------------------------------------------------------
 def read_store_hash(job_dir) -> Optional[str]:
     """The config hash in ``job_dir/store.json``; None when there is no store.json.
@@ -369,11 +396,13 @@ class ResultStore:
             self.journal_path.unlink()
 
     def close(self) -> None:
-        """Flush, then close the journal file."""
+        """Flush, then close and remove the (now empty) journal file."""
         self.flush()
         if self._journal is not None:
             self._journal.close()
             self._journal = None
+        if self.journal_path.exists() and self.journal_path.stat().st_size == 0:
+            self.journal_path.unlink()
 
     def dataframe(self) -> pd.DataFrame:
         """Every row, sorted by (suite, index, seed)."""

@@ -155,8 +155,14 @@ def test_journal_keeps_rows_written_before_a_kill(tmp_path):
     store = ResultStore(tmp_path / "b", first["config_hash"].iloc[0])
     store.add(first.to_dict("records"))  # no flush: the process could be killed now
     assert not (tmp_path / "b" / "episodes.parquet").exists()
+    from bench.report import load_results
+
+    reported = load_results(tmp_path / "b")  # the report reads the journal of a killed job too
+    assert list(reported["index"]) == [0, 1]
     again = ResultStore(tmp_path / "b", first["config_hash"].iloc[0])
     pd.testing.assert_frame_equal(again.dataframe(), first, check_dtype=False)
+    again.close()
+    assert (tmp_path / "b" / "episodes.parquet").exists() and not (tmp_path / "b" / "episodes.journal").exists()
 
 
 def test_refill_keeps_the_lockstep_batch_full():
