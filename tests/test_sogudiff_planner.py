@@ -59,6 +59,17 @@ def test_model_fault_gives_controlled_stop(planner, monkeypatch):
     assert planner.step_info()["stopped"] == 1.0 and planner.step_info()["model_fault"] == 1.0
 
 
+def test_swallowed_sampler_exceptions_are_counted_as_faults(planner, monkeypatch):
+    """The planner stops instead of raising, and the benchmark counts every such step in ``log.faults``."""
+    def boom(*args, **kwargs):
+        raise RuntimeError("sampler exploded")
+
+    monkeypatch.setattr(planner.sampler, "sample", boom)
+    (log, metrics), = run_episodes(planner, [get_scene("geometric_100", 3)], batch_size=1)
+    assert log.outcome.value != "error" and log.num_steps > 0
+    assert log.faults == log.num_steps and "sampler exploded" in log.fault_message
+
+
 def test_missing_checkpoint_is_a_clear_error(tmp_path):
     with pytest.raises(FileNotFoundError, match="checkpoint not found"):
         SoGuDiffPlanner(checkpoint=str(tmp_path / "none.pt"))
