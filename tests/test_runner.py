@@ -212,3 +212,15 @@ def test_sogudiff_episode_replays_alone_as_in_the_sweep(tmp_path):
         for col in ("num_steps", "ttg", "pl", "mean_d", "psi", "psb", "tcr", "pcr", "gsr"):
             a, b = alone.loc[k, col], sweep.loc[k, col]
             assert (np.isnan(a) and np.isnan(b)) or a == b, (k, col, a, b)
+
+
+def test_online_expert_episode_replays_alone_as_after_another():
+    """The other stochastic planner (the sampling expert replanned every step) draws from the episode's own
+    seed and step only: an episode run after another one equals the same episode run alone."""
+    from planners.sogudiff.online_expert import OnlineExpertPlanner
+
+    scenes = [get_scene("geometric_100", i) for i in (1, 2)]
+    after = {log.index: m for log, m in run_episodes(OnlineExpertPlanner(), scenes, batch_size=1)}[2]
+    (_, alone), = run_episodes(OnlineExpertPlanner(), scenes[1:], batch_size=1)
+    for col in ("num_steps", "ttg", "pl", "mean_d", "psi", "tcr", "pcr"):
+        assert after[col] == alone[col] or (np.isnan(after[col]) and np.isnan(alone[col])), col
