@@ -465,8 +465,13 @@ def _k_norm_act(x, g, b, scale, shift, act, eps):
 
 @_njit
 def _k_dot(a, w, scenes):
-    """``a @ w`` as one matrix product per scene (``a``'s rows split into ``scenes`` equal blocks): a row's
-    result then depends only on its own scene, bit for bit, whatever the batch size."""
+    """``a @ w`` as one matrix product per scene (``a``'s rows split into ``scenes`` equal blocks).
+
+    OpenBLAS picks its kernel by the size of a product (a small-product kernel below about 10^6
+    multiply-adds, and blockings that depend on the row count above), and kernels round a row differently,
+    so a scene came out differently alone and inside a batch.  One product per scene is the same call at
+    every batch size: a scene's result is bit for bit independent of its batch-mates.
+    """
     rows = a.shape[0] // scenes
     out = np.empty((a.shape[0], w.shape[1]), dtype=np.float32)
     for s in range(scenes):

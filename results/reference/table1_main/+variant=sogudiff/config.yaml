@@ -10,7 +10,7 @@ run:
   batch_size: 32
   seed: 0
   save_logs: false
-  progress: true
+  progress: false
   report: true
   flush_seconds: 2.0
 planner:

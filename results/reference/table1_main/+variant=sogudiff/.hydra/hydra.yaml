@@ -1,27 +1,15 @@
 hydra:
   run:
-    dir: results/${name}/single/${hydra.job.override_dirname}
+    dir: results/reference/table1_main/+variant=sogudiff
   sweep:
     dir: results/${name}
-    subdir: ${hydra.job.override_dirname}
+    subdir: ${job_dirname:${hydra.job.override_dirname}}
   launcher:
-    _target_: hydra_plugins.hydra_joblib_launcher.joblib_launcher.JoblibLauncher
-    n_jobs: -1
-    backend: null
-    prefer: processes
-    require: null
-    verbose: 0
-    timeout: null
-    pre_dispatch: 2*n_jobs
-    batch_size: auto
-    temp_folder: null
-    max_nbytes: null
-    mmap_mode: r
+    _target_: hydra._internal.core_plugins.basic_launcher.BasicLauncher
   sweeper:
     _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
     max_batch_size: null
-    params:
-      +variant: sogudiff,sfm,orca,cadrl,lstm_rl,sarl,rgl,sicnav,sicnav_nonreactive,sicnav_np,mpc_cvmm
+    params: null
   help:
     app_name: ${hydra.job.name}
     header: '${hydra.help.app_name} is powered by Hydra.
@@ -116,7 +104,7 @@ hydra:
       - file
     disable_existing_loggers: false
   env: {}
-  mode: MULTIRUN
+  mode: RUN
   searchpath: []
   callbacks:
     report:
@@ -124,17 +112,19 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra/launcher=joblib
-    - hydra.mode=MULTIRUN
+    - hydra.run.dir="results/reference/table1_main/+variant=sogudiff"
+    - hydra.mode=RUN
     task:
     - +variant=sogudiff
-    - experiment=table1
+    - suite=random_crowd
+    - name=table1
+    - run.progress=false
   job:
     name: evaluate
     chdir: false
-    override_dirname: +variant=sogudiff
-    id: evaluate_0
-    num: 0
+    override_dirname: +variant=sogudiff,suite=random_crowd
+    id: ???
+    num: ???
     config_name: evaluate
     env_set: {}
     env_copy: []
@@ -155,21 +145,21 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /tmp/qs_clone
+    cwd: /work/main
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /tmp/qs_clone/conf
+    - path: /work/main/conf
       schema: file
       provider: main
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /tmp/qs_clone/results/table1/+variant=sogudiff
+    output_dir: /work/main/results/reference/table1_main/+variant=sogudiff
     choices:
       variant: sogudiff
-      experiment: table1
+      experiment: null
       suite: random_crowd
       planner: sogudiff
       hydra/env: default
@@ -179,6 +169,6 @@ hydra:
       hydra/hydra_help: default
       hydra/help: default
       hydra/sweeper: basic
-      hydra/launcher: joblib
+      hydra/launcher: basic
       hydra/output: default
   verbose: false

@@ -1,2 +1,4 @@
 - +variant=sogudiff
-- experiment=table1
+- suite=random_crowd
+- name=table1
+- run.progress=false
