@@ -3,7 +3,7 @@
 Each ``python -m bench.evaluate ...`` command is composed with Hydra's compose API (every value of each
 sweep, the experiment's own sweeps included) and its suite range and planner config are validated
 without running an episode; every other ``python -m <module>`` must be a runnable module; every
-``suite=``/``planner=``/``experiment=``/``variant=`` name must resolve.  A few of the cheapest commands
+``suite=``/``planner=``/``experiment=`` name must resolve.  A few of the cheapest commands
 then run end to end on tiny ranges.
 """
 
@@ -123,7 +123,7 @@ def _first_values(overrides: list[str]) -> tuple[list[str], dict[str, list[str]]
 
 
 def _missing_choices(sweeps: dict[str, list[str]]) -> list[str]:
-    """``group=name`` values of sweeps over a config group (``planner``, ``+variant``, ...) without a config file."""
+    """``group=name`` values of sweeps over a config group (``planner``, ``suite``, ...) without a config file."""
     return [f"{key}={v}" for key, values in sweeps.items() if (CONF / key.lstrip("+~")).is_dir()
             for v in values if not (CONF / key.lstrip("+~") / f"{v}.yaml").is_file()]
 
@@ -149,14 +149,17 @@ def _check_job(job: list[str], multirun: bool) -> list[str]:
     suite_indices(cfg.suite)
     validate_planner_config(cfg.planner)
     given = {o.split("=", 1)[0].lstrip("+~") for o in job}
-    params = [f"{k}={v}" for k, v in (cfg.hydra.sweeper.get("params") or {}).items()
-              if multirun and k.lstrip("+~") not in given]
-    extra, sweeps = _first_values(params)
-    problems = _missing_choices({**sweeps, **{o.split("=", 1)[0]: [o.split("=", 1)[1]] for o in extra}})
-    if extra:
-        first = compose(config_name="evaluate", overrides=job + extra)
-        suite_indices(first.suite)
-        validate_planner_config(first.planner)
+    problems = []
+    # the basic sweeper's params, or each part of the union sweeper's (hydra_plugins/sogudiff_bench_sweeper)
+    parts = [{**(cfg.hydra.sweeper.get("params") or {}), **part} for part in cfg.hydra.sweeper.get("union") or [{}]]
+    for part in parts if multirun else []:
+        params = [f"{k}={v}" for k, v in part.items() if k.lstrip("+~") not in given]
+        extra, sweeps = _first_values(params)
+        problems += _missing_choices({**sweeps, **{o.split("=", 1)[0]: [o.split("=", 1)[1]] for o in extra}})
+        if extra:
+            first = compose(config_name="evaluate", overrides=job + extra)
+            suite_indices(first.suite)
+            validate_planner_config(first.planner)
     return problems
 
 
@@ -201,7 +204,7 @@ def test_every_other_module_is_runnable():
     assert not missing, f"python -m <module> named in the docs but not runnable: {missing}"
 
 
-NAME = re.compile(r"(?<![\w.+/~])\+?(suite|planner|experiment|variant)=((?:yaml:[^\s`'|)]+)|[\w,]+)")
+NAME = re.compile(r"(?<![\w.+/~])\+?(suite|planner|experiment)=((?:yaml:[^\s`'|)]+)|[\w,]+)")
 
 
 def test_every_named_config_resolves():

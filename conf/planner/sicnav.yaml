@@ -1,7 +1,7 @@
 # SICNav (T-RO 2024), privileged ("SICNav-p"): bilevel MPC whose lower level is every pedestrian's ORCA
 # choice as a KKT system, with the robot among each pedestrian's neighbours (the original algorithm,
-# baselines-facts 5.1).  True pedestrian goals from SceneInfo.  Variant: planner.robot_in_lower_level=false
-# predicts the pedestrians' ORCA among themselves only (they ignore the robot, as in our simulator).
+# baselines-facts 5.1).  True pedestrian goals from SceneInfo.  Its variants inherit this file:
+# sicnav_nonreactive (robot_in_lower_level: false), sicnav_np, mpc_cvmm.
 _target_: baselines.sicnav.SicnavPlanner
 name: sicnav
 privileged: true

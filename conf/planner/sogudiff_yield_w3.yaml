@@ -1,7 +1,8 @@
 # @package _global_
-# yield +1 with total guidance weight 3 (Table IV)
+# Table IV: yield +1 with total guidance weight 3 (normalised over the active axis; sogudiff.yaml: 5).
 defaults:
-  - override /planner: sogudiff
+  - sogudiff@planner
+  - _self_
 planner:
   style: {prox: 0.0, pass: 0.0, yield: 1.0, group: 0.0}
   style_weight: 3.0

@@ -1,9 +1,0 @@
-# @package _global_
-# group +1, joint-label training, per-axis guidance (Table IV)
-defaults:
-  - override /planner: sogudiff
-planner:
-  checkpoint: planners/sogudiff/checkpoints/sogudiff_joint.pt
-  style: {prox: 0.0, pass: 0.0, yield: 0.0, group: 1.0}
-  guidance_mode: per_axis
-label: sogudiff joint-train (group=+1, per-axis guidance)
