@@ -354,7 +354,7 @@ def _hydra_main():
 
     _register_resolvers()
 
-    @hydra.main(version_base="1.3", config_path="../conf", config_name="evaluate")
+    @hydra.main(version_base="1.3", config_path="pkg://conf", config_name="evaluate")
     def app(cfg: DictConfig):
         skip_final_collection()
         evaluate(cfg, HydraConfig.get().runtime.output_dir)

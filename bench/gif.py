@@ -13,11 +13,10 @@ from pathlib import Path
 
 
 def load_planner(name: str, overrides: list[str]):
-    from hydra import compose, initialize_config_dir
+    from hydra import compose, initialize_config_module
     from hydra.utils import instantiate
 
-    conf_dir = Path(__file__).resolve().parent.parent / "conf"
-    with initialize_config_dir(config_dir=str(conf_dir), version_base="1.3"):
+    with initialize_config_module(config_module="conf", version_base="1.3"):
         cfg = compose(config_name="evaluate", overrides=[f"planner={name}"] + [f"planner.{o}" for o in overrides])
     return instantiate(cfg.planner, _convert_="all")
 

@@ -335,7 +335,7 @@ def train(cfg: DictConfig) -> dict:
 def _hydra_main():
     import hydra
 
-    @hydra.main(version_base="1.3", config_path="../../conf", config_name="train_value")
+    @hydra.main(version_base="1.3", config_path="pkg://conf", config_name="train_value")
     def app(cfg: DictConfig):
         best = train(cfg)
         print("[train_value] best: " + ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"

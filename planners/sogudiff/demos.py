@@ -220,7 +220,7 @@ def generate_shard(cfg: DictConfig) -> Path:
 def _hydra_main():
     import hydra
 
-    @hydra.main(version_base="1.3", config_path="../../conf", config_name="demos")
+    @hydra.main(version_base="1.3", config_path="pkg://conf", config_name="demos")
     def app(cfg: DictConfig):
         generate_shard(cfg)
 

@@ -76,14 +76,19 @@ def shipped_checkpoints() -> list[str]:
 
 def resolve_checkpoint(checkpoint: Optional[str]) -> Path:
     """The checkpoint file of ``checkpoint``: ``None`` -> the default; a shipped name (``pass``, ``joint``,
-    ...: no slash, no ``.pt``) -> ``checkpoints/sogudiff_<name>.pt``; anything else -> a path.  A missing
-    file raises FileNotFoundError naming the shipped ones."""
+    ...: no slash, no ``.pt``) -> ``checkpoints/sogudiff_<name>.pt``; anything else -> a path, relative to the
+    working directory or, where it is not there, to the project root (``planners/sogudiff/checkpoints/...``
+    as the shipped configs name it, which then works from any directory with the installed package).  A
+    missing file raises FileNotFoundError naming the shipped ones."""
     if not checkpoint:
         path = DEFAULT_CHECKPOINT
     else:
         text = str(checkpoint)
         named = "/" not in text and "\\" not in text and not text.endswith(".pt")
         path = CHECKPOINT_DIR / f"sogudiff_{text}.pt" if named else Path(text)
+        if not named and not path.exists() and not path.is_absolute():
+            in_project = CHECKPOINT_DIR.parents[2] / path
+            path = in_project if in_project.exists() else path
     if not path.exists():
         raise FileNotFoundError(
             f"SoGuDiff checkpoint not found: {path}. Shipped checkpoints (planner.checkpoint=<name>): "

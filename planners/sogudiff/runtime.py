@@ -837,7 +837,6 @@ def benchmark(sampler: GuidedSampler, batch: int = 1, calls: int = 30, style=(0.
 def _main(argv=None):
     import argparse
     import os
-    from pathlib import Path
 
     import yaml
 
@@ -857,7 +856,9 @@ def _main(argv=None):
     ap.add_argument("--num-samples", type=int, default=5)
     ap.add_argument("--calls", type=int, default=30)
     args = ap.parse_args(argv)
-    conf_dir = Path(__file__).resolve().parents[2] / "conf" / "sogudiff_model"
+    from importlib.resources import files
+
+    conf_dir = files("conf") / "sogudiff_model"  # the shipped configs (package data)
     rows = []
     widths = args.channels or [None]
     for width in widths:

@@ -372,7 +372,7 @@ def train(cfg: DictConfig) -> dict:
 def _hydra_main():
     import hydra
 
-    @hydra.main(version_base="1.3", config_path="../../conf", config_name="train")
+    @hydra.main(version_base="1.3", config_path="pkg://conf", config_name="train")
     def app(cfg: DictConfig):
         last = train(cfg)
         print("[train] done: " + ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
