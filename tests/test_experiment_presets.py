@@ -304,3 +304,20 @@ def test_the_new_planner_configs_state_only_what_differs():
     for path in (CONF / "planner").glob("sogudiff_*.yaml"):
         if path.stem not in ("sogudiff_expert",):
             assert "defaults:" in path.read_text() and "_target_" not in path.read_text(), path.name
+
+
+def test_union_sweeper_runs_each_part_once(tmp_path):
+    """A real multirun with ``hydra/sweeper=union``: each part's product, the command line added to all."""
+    import os
+    import subprocess
+    import sys
+
+    union = "hydra.sweeper.union=[{planner: straight, suite.start: 1}, {planner: 'orca,straight'}]"
+    out = subprocess.run([sys.executable, "-m", "bench.evaluate", "-m", "hydra/sweeper=union", union, "suite.stop=2",
+                          "run.progress=false", "run.report=false", f"hydra.sweep.dir={tmp_path}"],
+                         cwd=CONF.parent, capture_output=True, text=True, timeout=300,
+                         env={**os.environ, "HYDRA_FULL_ERROR": "1"})
+    assert out.returncode == 0, out.stderr[-3000:]
+    jobs = sorted(p.parent.name for p in tmp_path.glob("*/episodes.parquet"))
+    assert jobs == ["planner=orca,suite.stop=2", "planner=straight,suite.start=1,suite.stop=2",
+                    "planner=straight,suite.stop=2"]
