@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 from omegaconf import OmegaConf
 
-from planners.sogudiff.demos import ARMS, draw_styles, generate_shard, generator_config
-from planners.sogudiff.demos_card import build_manifest, card
+from planners.sogudiff.data.demos import ARMS, draw_styles, generate_shard, generator_config
+from planners.sogudiff.data.card import build_manifest, card
 
 
 def demo_cfg(out_dir, **kw):
@@ -88,7 +88,7 @@ def test_generator_file_written_by_racing_jobs(tmp_path, monkeypatch):
     import json
     import os
 
-    from planners.sogudiff.demos import check_generator
+    from planners.sogudiff.data.demos import check_generator
 
     gen = {"arm": "single_axis", "seed": 0}
     real_exists = type(tmp_path).exists

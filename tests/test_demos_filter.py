@@ -5,8 +5,8 @@ import json
 import numpy as np
 import pytest
 
-from planners.sogudiff.dataset import FIELDS, DemoDataset
-from planners.sogudiff.demos_filter import filter_dir, keep_mask, main, progress
+from planners.sogudiff.data.dataset import FIELDS, DemoDataset
+from planners.sogudiff.data.filters import filter_dir, keep_mask, main, progress
 
 
 def _shard(progress_x, scene_ids, arms):

@@ -196,7 +196,7 @@ def _is_runnable(module: str) -> bool:
 
 def test_every_other_module_is_runnable():
     modules = {shlex.split(c)[2] for _, c in _all_commands()} - {"bench.evaluate"}
-    assert {"bench.report", "bench.perf", "planners.sogudiff.demos"} <= modules
+    assert {"bench.report", "bench.perf", "planners.sogudiff.data.demos"} <= modules
     missing = sorted(m for m in modules if not _is_runnable(m))
     assert not missing, f"python -m <module> named in the docs but not runnable: {missing}"
 

@@ -5,9 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from planners.sogudiff.escape import (ESCAPE_MARGIN, choose_escape, escape_references, fan_headings,
+from planners.sogudiff.projection.escape import (ESCAPE_MARGIN, choose_escape, escape_references, fan_headings,
                                       min_separation, stop_rollout)
-from planners.sogudiff.projection import FeasibilityProjection, ProjectionConfig
+from planners.sogudiff.projection.ocp import FeasibilityProjection, ProjectionConfig
 
 NO_CELLS = np.zeros((0, 2))
 

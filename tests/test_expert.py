@@ -5,8 +5,9 @@ import dataclasses
 import numpy as np
 import pytest
 
-from planners.sogudiff import cost as C
-from planners.sogudiff.expert import BUDGETS, ExpertBudget, SamplingExpert, brake_controls, control_pool, get_budget
+from planners.sogudiff.expert import cost as C
+from planners.sogudiff.expert.sampling import (BUDGETS, ExpertBudget, SamplingExpert, brake_controls, control_pool,
+                                               get_budget)
 
 # a small budget keeps the tests fast; the algorithm is the same
 SMALL = dataclasses.replace(BUDGETS["default"], n_uniform=128, n_ar=256, n_soft=63, n_presort=256, n_seeds=3,
@@ -149,7 +150,7 @@ def test_ped_mask_drops_padded_rows():
 
 
 def test_expert_side_check_flips_on_clean_head_on_scenes():
-    from planners.sogudiff.expert_side import side_flips
+    from bench.diagnostics.expert_side import side_flips
 
     r = side_flips("geometric_100", 58, 64)  # six passing scenes of the subset
     assert r["scenes"] >= 2 and r["flips"] >= r["scenes"] - 1
@@ -159,7 +160,7 @@ def test_expert_side_check_flips_on_clean_head_on_scenes():
 
 
 def test_expert_axes_check_measures_the_group_label():
-    from planners.sogudiff.expert_axes import axis_response, summary
+    from bench.diagnostics.expert_axes import axis_response, summary
 
     r = axis_response("group", "group_encounters", 0, 8)  # every scene of this stream is a group scene
     assert len(r["indices"]) >= 6 and r["values"].shape == (len(r["indices"]), 3)

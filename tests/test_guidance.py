@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 import torch
 
-from planners.sogudiff.guidance import (AXES, FULL, NULL, SCENE, VARIANTS, axis_weights, check_mode, combine,
+from planners.sogudiff.model.guidance import (AXES, FULL, NULL, SCENE, VARIANTS, axis_weights, check_mode, combine,
                                         combine_eq2, guidance_coefficients, used_variants, validate_styles)
-from planners.sogudiff.runtime import GuidedSampler
+from planners.sogudiff.runtime.sampler import GuidedSampler
 
 from tests.test_sogudiff_model import scene_batch, tiny_checkpoint, torch_cond
 

@@ -7,7 +7,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from planners.sogudiff.projection import (
+from planners.sogudiff.projection.ocp import (
     FeasibilityProjection, ProjectionConfig, ProjectionResult, controlled_stop, extract_action,
     nearest_static_cells, obstacle_tracks, projected_command, rk4_interval_jacobian, rk4_rollout,
     warm_start_from_reference)

@@ -182,7 +182,7 @@ def test_fused_sampler_rows_do_not_depend_on_the_batch():
     """Each scene's candidates are bit for bit the same alone and inside a larger batch."""
     from envs.simulator import CrowdSim, SimConfig
     from planners.sogudiff.planner import DEFAULT_CHECKPOINT, observation_conditioning
-    from planners.sogudiff.runtime import GuidedSampler
+    from planners.sogudiff.runtime.sampler import GuidedSampler
 
     sampler = GuidedSampler(str(DEFAULT_CHECKPOINT), num_samples=3, ddim_steps=4, threads=1)
     obs = [CrowdSim(get_scene("geometric_100", i), SimConfig()).observation() for i in range(5)]

@@ -6,8 +6,8 @@ import pytest
 from envs.scenarios import get_scene
 from envs.simulator import CrowdSim, SimConfig
 from planners.sogudiff.planner import DEFAULT_CHECKPOINT, observation_conditioning
-from planners.sogudiff.runtime import GuidedSampler
-from planners.sogudiff.runtime_bf16 import check_compiler, padded_batch
+from planners.sogudiff.runtime.sampler import GuidedSampler
+from planners.sogudiff.runtime.bf16 import check_compiler, padded_batch
 
 CHECKPOINTS = DEFAULT_CHECKPOINT.parent
 needs_checkpoint = pytest.mark.skipif(not DEFAULT_CHECKPOINT.exists(), reason="no shipped checkpoint")
@@ -38,7 +38,7 @@ def test_padded_batch_is_the_next_power_of_two():
 
 @needs_checkpoint
 def test_missing_compiler_is_a_clear_error_before_sampling(monkeypatch):
-    import planners.sogudiff.runtime_bf16 as rb
+    import planners.sogudiff.runtime.bf16 as rb
 
     monkeypatch.delenv("CXX", raising=False)
     monkeypatch.setattr(rb.shutil, "which", lambda name: None)

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from planners.sogudiff import cost as C
+from planners.sogudiff.expert import cost as C
 
 X0 = np.array([0.0, 0.0, 0.0, 0.6, 0.0])
 
@@ -287,7 +287,7 @@ def test_total_cost_composition():
 
 def test_geodesic_from_a_walled_in_source_does_not_raise():
     """A source whose neighbour cells are all blocked: only its own circle is reachable (was a skfmm error)."""
-    from planners.sogudiff.cost import _fmm, cell_centres
+    from planners.sogudiff.expert.cost import _fmm, cell_centres
 
     X, Y = cell_centres(50, 0.2)
     blocked = np.ones((50, 50), dtype=bool)

@@ -10,12 +10,12 @@ import pytest
 import torch
 import yaml
 
-from planners.sogudiff.dataset import NormStats
-from planners.sogudiff.diffusion import (alphas_cumprod, ddim_coefficients, ddim_scheduler, ddim_timesteps, q_sample,
-                                         train_scheduler)
-from planners.sogudiff.model import (MODEL_CODE_VERSION, ModelConfig, SoGuDiffCheckpoint, SoGuDiffModel,
+from planners.sogudiff.data.dataset import NormStats
+from planners.sogudiff.model.diffusion import (alphas_cumprod, ddim_coefficients, ddim_scheduler, ddim_timesteps,
+                                               q_sample, train_scheduler)
+from planners.sogudiff.model.network import (MODEL_CODE_VERSION, ModelConfig, SoGuDiffCheckpoint, SoGuDiffModel,
                                      checkpoint_dict, load_checkpoint, save_checkpoint)
-from planners.sogudiff.runtime import GuidedSampler
+from planners.sogudiff.runtime.sampler import GuidedSampler
 
 CONF = Path(__file__).resolve().parents[1] / "conf" / "sogudiff_model"
 TINY = dict(name="tiny", token_dim=32, encoder_ff=64, map_channels=(8, 16), channels=(16, 32), attention_levels=(1,),

@@ -128,7 +128,7 @@ def test_evasive_stop_projects_a_braking_reference_after_a_rejection(planner, mo
     if accepted, followed instead of the controlled stop; otherwise the controlled stop as before."""
     import dataclasses
 
-    from planners.sogudiff.projection import braking_reference
+    from planners.sogudiff.projection.ocp import braking_reference
 
     sim = start_episode(planner, "evasive")
     obs = sim.observation()
@@ -159,7 +159,7 @@ def test_escape_fallback_after_a_rejection(planner, monkeypatch, escape_found):
     its plan if it returns one (counted as "escape"), else the controlled stop as before."""
     import dataclasses
 
-    import planners.sogudiff.escape as escape_mod
+    import planners.sogudiff.projection.escape as escape_mod
 
     sim = start_episode(planner, "escape")
     obs = sim.observation()
@@ -213,7 +213,7 @@ def test_deploy_config_is_the_paper_planner_with_both_safety_options():
 
 
 def test_braking_reference_known_values():
-    from planners.sogudiff.projection import ProjectionConfig, braking_reference
+    from planners.sogudiff.projection.ocp import ProjectionConfig, braking_reference
 
     cfg = ProjectionConfig()
     ref = braking_reference(0.9, cfg)  # a = 1.5 m/s^2: stops after 0.6 s (node 12) at 0.27 m

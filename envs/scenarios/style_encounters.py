@@ -4,7 +4,7 @@ Supplements to the :mod:`~envs.scenarios.training` stream for the *yield* and *g
 style axes, built like :mod:`~envs.scenarios.encounters` is for the pass axis (a
 deviation from the paper's recipe, which draws every demonstration from the
 ``training`` stream).  Measured with the sampling expert (best mode, one plan per
-scene at the axis' -1 / 0 / +1, other axes 0; ``python -m planners.sogudiff.expert_axes``):
+scene at the axis' -1 / 0 / +1, other axes 0; ``python -m bench.diagnostics.expert_axes``):
 on the 173 crossing scenes (``side``, ``frontal``, ``pincer``, ``mixed``) among
 ``training`` scenes 200,000-200,999, yield +1 makes *more* forward progress in the
 1.55 s plan than -1 (0.40 vs 0.32 m; the right way by > 0.1 m in 9 %), and on its 91

@@ -6,25 +6,25 @@ One control step (paper Sec. IV-B/IV-C, sogudiff-facts 5-6), per episode:
    (v0, omega0), ego-frame goal, the 10 nearest pedestrians with a mask, the local
    map crop);
 2. ``num_samples`` candidates from the guided DDIM sampler
-   (:class:`planners.sogudiff.runtime.GuidedSampler`; per-axis CFG of eq. (2) or
+   (:class:`planners.sogudiff.runtime.sampler.GuidedSampler`; per-axis CFG of eq. (2) or
    joint CFG, all conditioning variants in one batched forward per denoising step);
 3. the selector of facts 5.3 (:func:`planners.sogudiff.selector.select`);
 4. the feasibility projection of eq. (3)
-   (:class:`planners.sogudiff.projection.FeasibilityProjection`); if it is
+   (:class:`planners.sogudiff.projection.ocp.FeasibilityProjection`); if it is
    rejected, or anything upstream fails (NaN in the model output, empty candidate
    set, a solver exception), a controlled stop for that step, counted in the
    episode log - never an exception out of ``act``.  With ``retry_candidates = k``
    (0 by default, the paper's rule) up to k further candidates, in the selector's
    order, are projected before stopping; with ``evasive_stop`` (off by default) the
-   braking reference of :func:`~planners.sogudiff.projection.braking_reference` is projected
+   braking reference of :func:`~planners.sogudiff.projection.ocp.braking_reference` is projected
    next and followed if accepted, so that the clearance constraints can steer the stop; with
    ``escape_headings = H`` (0 by default) a fan of H escape references is projected last and the
    plan that keeps farthest from the predicted obstacles is followed where it beats standing
-   (:mod:`planners.sogudiff.escape`);
+   (:mod:`planners.sogudiff.projection.escape`);
 5. the (v, omega) of the projected state at t = 0.25 s within the robot's limits.
 
 ``act_batch`` samples the candidates of all episodes in one model call (with ``backend = bf16``,
-batches of 4 or more run the compiled bfloat16 sampler of :mod:`planners.sogudiff.runtime_bf16`).  The
+batches of 4 or more run the compiled bfloat16 sampler of :mod:`planners.sogudiff.runtime.bf16`).  The
 style vector, per-axis weights, guidance mode, N and DDIM steps can change during
 an episode (:meth:`set_style`, :meth:`configure`).  Per-stage latencies are
 reported through :meth:`step_info`; the plan and every candidate of the last step
@@ -130,8 +130,8 @@ class SoGuDiffPlanner(Planner):
                  num_samples: int = 5, ddim_steps: int = 20, use_projection: bool = True, threads: int = 2,
                  backend: str = "fused", seed: int = 0, projection: Optional[dict] = None,
                  retry_candidates: int = 0, evasive_stop: bool = False, escape_headings: int = 0):
-        from planners.sogudiff.projection import FeasibilityProjection, ProjectionConfig
-        from planners.sogudiff.runtime import GuidedSampler
+        from planners.sogudiff.projection.ocp import FeasibilityProjection, ProjectionConfig
+        from planners.sogudiff.runtime.sampler import GuidedSampler
 
         self.style = validate_style(style, name="style")
         self._check_guidance(style_weight, scene_weight, guidance_mode, num_samples, ddim_steps)
@@ -191,7 +191,7 @@ class SoGuDiffPlanner(Planner):
         kw.update(changes)
         self._check_guidance(kw["style_weight"], kw["scene_weight"], kw["mode"], kw["num_samples"],
                              kw["ddim_steps"])
-        from planners.sogudiff.runtime import GuidedSampler
+        from planners.sogudiff.runtime.sampler import GuidedSampler
 
         self.sampler = GuidedSampler(str(self.checkpoint), **kw)
         self._sampler_kwargs = kw
@@ -241,8 +241,8 @@ class SoGuDiffPlanner(Planner):
     def _finish_step(self, b: int, obs: Observation, st: "_EpisodeState", candidates, sample_error: str,
                      t_sample: float) -> tuple[float, float]:
         """Selector -> projection -> (v, omega) for episode ``b`` of a batch (Sec. IV-B, IV-C); never raises."""
-        from planners.sogudiff.escape import choose_escape
-        from planners.sogudiff.projection import (braking_reference, controlled_stop, extract_action,
+        from planners.sogudiff.projection.escape import choose_escape
+        from planners.sogudiff.projection.ocp import (braking_reference, controlled_stop, extract_action,
                                                   nearest_static_cells, projected_command)
         from planners.sogudiff.selector import select
 

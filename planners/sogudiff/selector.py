@@ -146,7 +146,7 @@ def select(candidates, goal_ego, pedestrians_ego=None, static_cells=None, config
 
     ``candidates [N, T, 2]`` (ego frame, metres), ``goal_ego [2]``, ``pedestrians_ego [M, 4]``
     (x, y, vx, vy; M may be 0 or None), ``static_cells [K, 2]`` occupied-cell centres
-    (e.g. :func:`planners.sogudiff.projection.nearest_static_cells`; the 20 nearest within
+    (e.g. :func:`planners.sogudiff.projection.ocp.nearest_static_cells`; the 20 nearest within
     5 m are used).
     """
     c = _check(candidates, "candidates", 3, 2)

@@ -38,10 +38,10 @@ import numpy as np
 import torch
 from omegaconf import DictConfig, OmegaConf
 
-from planners.sogudiff.dataset import ARMS_FOR_CFG_MODE, DemoDataset, EpochSampler, NormStats
-from planners.sogudiff.diffusion import DiffusionConfig, alphas_cumprod, denoising_loss
-from planners.sogudiff.guidance import FULL, NULL, SCENE, AXES
-from planners.sogudiff.model import (ModelConfig, SoGuDiffModel, checkpoint_dict, count_parameters,
+from planners.sogudiff.data.dataset import ARMS_FOR_CFG_MODE, DemoDataset, EpochSampler, NormStats
+from planners.sogudiff.model.diffusion import DiffusionConfig, alphas_cumprod, denoising_loss
+from planners.sogudiff.model.guidance import FULL, NULL, SCENE, AXES
+from planners.sogudiff.model.network import (ModelConfig, SoGuDiffModel, checkpoint_dict, count_parameters,
                                      read_checkpoint_dict, save_checkpoint)
 
 #: Mask categories of the structured dropout, in a fixed order (columns of the validation log).

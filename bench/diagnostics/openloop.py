@@ -1,6 +1,6 @@
 """Open-loop style check of a checkpoint: guided samples on ``geometric`` scenes, no projection.
 
-    python -m planners.sogudiff.openloop [--checkpoint NAME|PATH] [--scenes 100] [--samples 5] [--steps 20]
+    python -m bench.diagnostics.openloop [--checkpoint NAME|PATH] [--scenes 100] [--samples 5] [--steps 20]
 
 For every scene of ``geometric_100`` (robot-centric conditioning at t = 0, as the
 planner builds it) it draws N guided candidates per style and measures, in the
@@ -40,7 +40,7 @@ for _i, _a in enumerate(STYLE_AXES):
 
 
 def conditioning(scenes):
-    from planners.sogudiff.demos import ego_conditioning
+    from planners.sogudiff.data.demos import ego_conditioning
 
     rows = [ego_conditioning(s) for s in scenes]
     return {
@@ -96,7 +96,7 @@ def scene_measures(traj: np.ndarray, obst: np.ndarray, mask: np.ndarray, categor
 def run(checkpoint=None, n_scenes: int = 100, num_samples: int = 5, ddim_steps: int = 20, seed: int = 0) -> dict:
     from envs.scenarios import get_scene
     from planners.sogudiff.planner import resolve_checkpoint
-    from planners.sogudiff.runtime import GuidedSampler
+    from planners.sogudiff.runtime.sampler import GuidedSampler
 
     path = str(resolve_checkpoint(checkpoint))
     sampler = GuidedSampler(path, num_samples=num_samples, ddim_steps=ddim_steps)

@@ -3,12 +3,12 @@
 A Hydra app; each job writes one shard, so a sweep over shards runs in parallel
 locally (joblib) or on a cluster (submitit)::
 
-    python -m planners.sogudiff.demos -m shard='range(0,48)' hydra/launcher=joblib   # ~100k single-axis demos
-    python -m planners.sogudiff.demos arm=joint out_dir=data/demos/joint shard=0     # the joint-label ablation arm
-    python -m planners.sogudiff.demos_card data/demos/single_axis                    # manifest + data-set card
-    python -m planners.sogudiff.demos -m shard='range(0,32)' source=training_encounters axes=[pass] \
+    python -m planners.sogudiff.data.demos -m shard='range(0,48)' hydra/launcher=joblib   # ~100k single-axis demos
+    python -m planners.sogudiff.data.demos arm=joint out_dir=data/demos/joint shard=0     # the joint-label ablation arm
+    python -m planners.sogudiff.data.card data/demos/single_axis                    # manifest + data-set card
+    python -m planners.sogudiff.data.demos -m shard='range(0,32)' source=training_encounters axes=[pass] \
         out_dir=data/demos/pass_encounters hydra/launcher=joblib                      # the pass-axis supplement
-    python -m planners.sogudiff.demos -m shard='range(0,12)' source=crossing_encounters axes=[yield] \
+    python -m planners.sogudiff.data.demos -m shard='range(0,12)' source=crossing_encounters axes=[yield] \
         out_dir=data/demos/yield_encounters hydra/launcher=joblib                     # the yield-axis supplement
 
 Per scene (paper Sec. IV-D, sogudiff-facts 3.6): the neutral style plus
@@ -21,13 +21,13 @@ overtaking encounters whose passing side is open) for the pass-axis supplement, 
 (:mod:`envs.scenarios.style_encounters`: crossers or a group on the robot's way) for
 the yield- and group-axis supplements.  Arm
 ``joint``: all four axes U(-1, 1), or a random corner (+-1)^4 with probability
-``corner_prob``.  The :class:`~planners.sogudiff.expert.SamplingExpert` returns
+``corner_prob``.  The :class:`~planners.sogudiff.expert.sampling.SamplingExpert` returns
 several distinct low-cost modes per (scene, style); each mode is one
 demonstration.  A scene whose best answer is the braking sequence is stored
 with ``stopping = True``.
 
 Shard file ``shard_XXXXX.npz`` (fields documented in
-:mod:`planners.sogudiff.dataset`): ``traj_xy [K,32,2]``, ``start [K,2]``,
+:mod:`planners.sogudiff.data.dataset`): ``traj_xy [K,32,2]``, ``start [K,2]``,
 ``goal [K,2]``, ``obstacles [K,10,4]``, ``obstacle_mask [K,10]``,
 ``scene_map_index [K]``, ``maps [S,50,50]``, ``has_map [K]``, ``style [K,4]``,
 ``arm [K]``, ``cost [K]``, ``stopping [K]``, ``scene_id [K]``, ``mode [K]``,
@@ -137,7 +137,7 @@ def check_generator(out_dir: Path, gen: dict) -> None:
 def generate_shard(cfg: DictConfig) -> Path:
     """Generate (or skip, when done) the shard ``cfg.shard``."""
     from envs.scenarios import get_scene
-    from planners.sogudiff.expert import SamplingExpert, get_budget
+    from planners.sogudiff.expert.sampling import SamplingExpert, get_budget
 
     if cfg.arm not in ARM_CHOICES:
         raise ValueError(f"arm = {cfg.arm!r}; allowed: {list(ARM_CHOICES)}")

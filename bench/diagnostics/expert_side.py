@@ -1,14 +1,14 @@
 """Does the pass label decide the expert's passing side?  A data check for the pass axis.
 
-    python -m planners.sogudiff.expert_side --suite geometric_100               # 21 / 22 head-on scenes
-    python -m planners.sogudiff.expert_side --suite training --start 200000 --stop 206000 --goal-ahead 45
-    python -m planners.sogudiff.expert_side --suite training_encounters --stop 80
+    python -m bench.diagnostics.expert_side --suite geometric_100               # 21 / 22 head-on scenes
+    python -m bench.diagnostics.expert_side --suite training --start 200000 --stop 206000 --goal-ahead 45
+    python -m bench.diagnostics.expert_side --suite training_encounters --stop 80
 
 For every scene with an oncoming pedestrian (ego ``vx < -0.05``) the sampling
 expert plans the scene at pass = +1 and at pass = -1 (other axes 0); the passing
 side of each best plan is the sign of ``(p - q) . l`` at the closest approach to
 the nearest oncoming pedestrian (``l`` its left normal, +1 = the right-hand
-convention; :func:`planners.sogudiff.openloop.scene_measures`).  A scene *flips*
+convention; :func:`bench.diagnostics.openloop.scene_measures`).  A scene *flips*
 when the side is > 0 at +1 and < 0 at -1.  A model can only learn the axis from
 scenes where the expert's plan flips.
 
@@ -34,9 +34,9 @@ def side_flips(suite: str, start: int = 0, stop: Optional[int] = None, categorie
                goal_ahead_deg: Optional[float] = None, budget: str = "default") -> dict:
     """Expert passing sides at pass = +1 and -1 on the matching scenes of ``suite[start:stop]``."""
     from envs.scenarios import get_scene, suite_size
-    from planners.sogudiff.demos import ego_conditioning
-    from planners.sogudiff.expert import SamplingExpert
-    from planners.sogudiff.openloop import scene_measures
+    from planners.sogudiff.data.demos import ego_conditioning
+    from planners.sogudiff.expert.sampling import SamplingExpert
+    from bench.diagnostics.openloop import scene_measures
 
     size = suite_size(suite)
     stop = size if stop is None else int(stop)

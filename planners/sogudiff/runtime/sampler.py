@@ -26,10 +26,10 @@ the result unchanged.  Backends (all checked against each other in the tests):
 * ``onnx``: :class:`SamplerGraph` exported to ONE ONNX graph (the steps unrolled, CFG inside) and run
   by onnxruntime; the export costs ~15-50 s per (batch size, variant set) and process.
 * ``bf16``: for batches of 4 or more scenes (``act_batch``), one denoising step in bfloat16 compiled by
-  ``torch.compile`` (:mod:`planners.sogudiff.runtime_bf16`; AMX / AVX512-BF16 CPUs, a C++ compiler);
+  ``torch.compile`` (:mod:`planners.sogudiff.runtime.bf16`; AMX / AVX512-BF16 CPUs, a C++ compiler);
   smaller batches run ``fused``.
 
-Compute budget (2-core Xeon, ``python -m planners.sogudiff.runtime``; B = 1, N = 5, per-axis mode with a
+Compute budget (2-core Xeon, ``python -m planners.sogudiff.runtime.sampler``; B = 1, N = 5, per-axis mode with a
 single-axis style, so 5 of the 6 variants; median of 30 calls, one thread; other jobs were running on
 the machine, load average 2.5-4.5, so the numbers moved by up to +-40 % between runs):
 
@@ -65,11 +65,11 @@ import numpy as np
 import torch
 from torch import nn
 
-from planners.sogudiff.dataset import validate_cond
-from planners.sogudiff.diffusion import ddim_coefficients
-from planners.sogudiff.guidance import (VARIANTS, check_mode, guidance_coefficients, used_variants,
+from planners.sogudiff.data.dataset import validate_cond
+from planners.sogudiff.model.diffusion import ddim_coefficients
+from planners.sogudiff.model.guidance import (VARIANTS, check_mode, guidance_coefficients, used_variants,
                                         validate_styles)
-from planners.sogudiff.model import SoGuDiffCheckpoint, SoGuDiffModel, load_checkpoint
+from planners.sogudiff.model.network import SoGuDiffCheckpoint, SoGuDiffModel, load_checkpoint
 
 BACKENDS = ("fused", "torch", "onnx", "bf16")
 ONNX_OPSET = 18
@@ -160,7 +160,7 @@ class _OnnxRunner:
 class GuidedSampler:
     """N guided candidate trajectories per scene (the planner's diffusion stage).
 
-    ``checkpoint``: a path or a loaded :class:`~planners.sogudiff.model.SoGuDiffCheckpoint`.
+    ``checkpoint``: a path or a loaded :class:`~planners.sogudiff.model.network.SoGuDiffCheckpoint`.
     ``mode``: ``per_axis`` (eq. (2), 6 variants) or ``joint`` (3 variants); a joint-trained checkpoint
     only supports ``joint``.  ``style_weight``: w (scalar or one per axis, default 5), normalised
     over the active axes when ``normalize_weights``; ``scene_weight``: w_s (default 1).
@@ -197,7 +197,7 @@ class GuidedSampler:
         self._runners: dict = {}
         self._lock = threading.Lock()
         if backend == "bf16":
-            from planners.sogudiff.runtime_bf16 import check_compiler
+            from planners.sogudiff.runtime.bf16 import check_compiler
 
             check_compiler()
         self._packed = None
@@ -235,7 +235,7 @@ class GuidedSampler:
     def _runner(self, batch: int, variant_ids: tuple, feeds: dict):
         backend = self.backend
         if backend == "bf16":
-            from planners.sogudiff.runtime_bf16 import MIN_BATCH, padded_batch
+            from planners.sogudiff.runtime.bf16 import MIN_BATCH, padded_batch
 
             if batch >= MIN_BATCH:
                 batch = padded_batch(batch)  # static shapes: one compiled graph per power of two
@@ -252,7 +252,7 @@ class GuidedSampler:
                 elif backend == "fused":
                     runner = _FusedRunner(graph, self._packed, self._fused_time_terms, self.threads)
                 elif backend == "bf16":
-                    from planners.sogudiff.runtime_bf16 import BF16Runner
+                    from planners.sogudiff.runtime.bf16 import BF16Runner
 
                     runner = BF16Runner(graph, self.threads)
                 else:
@@ -770,7 +770,7 @@ class _TorchRunner:
 
 
 # ----------------------------------------------------------------------------------------------
-# Benchmark: python -m planners.sogudiff.runtime [--config default] [--backend fused] ...
+# Benchmark: python -m planners.sogudiff.runtime.sampler [--config default] [--backend fused] ...
 # ----------------------------------------------------------------------------------------------
 def count_flops(model: SoGuDiffModel, num_samples: int = 5, variants: int = 6, batch: int = 1) -> dict:
     """FLOPs (2 per multiply-add, matrix products and convolutions only) of one sample-forward of the
@@ -778,7 +778,7 @@ def count_flops(model: SoGuDiffModel, num_samples: int = 5, variants: int = 6, b
     variants), and of the conditioning (token encoder + K/V) per call."""
     from torch.utils.flop_counter import FlopCounterMode
 
-    from planners.sogudiff.guidance import VARIANTS
+    from planners.sogudiff.model.guidance import VARIANTS
 
     var = VARIANTS["per_axis"][-variants:]
     bv = batch * len(var)
@@ -841,9 +841,9 @@ def _main(argv=None):
 
     import yaml
 
-    from planners.sogudiff.dataset import NormStats
-    from planners.sogudiff.diffusion import alphas_cumprod
-    from planners.sogudiff.model import ModelConfig, count_parameters
+    from planners.sogudiff.data.dataset import NormStats
+    from planners.sogudiff.model.diffusion import alphas_cumprod
+    from planners.sogudiff.model.network import ModelConfig, count_parameters
 
     ap = argparse.ArgumentParser(description="Latency of one guided sample (N candidates, DDIM, per-axis CFG)")
     ap.add_argument("--checkpoint", default=None, help="a checkpoint (default: random weights of --config)")

@@ -1,6 +1,6 @@
 """Solve-time distribution of the feasibility projection per solver variant.
 
-Run: ``python -m planners.sogudiff.projection_perf [--calls 60] [--seed 0] [--variants gn_sqp ipopt]``.
+Run: ``python -m bench.perf.projection [--calls 60] [--seed 0] [--variants gn_sqp ipopt]``.
 
 Every problem uses all 30 obstacle slots (10 pedestrians, 20 static map cells) with
 2-3 pedestrians beside the reference, so that 1-3 clearance constraints are active
@@ -24,14 +24,14 @@ _THREAD_VARS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS", "N
 
 if __name__ == "__main__" and any(os.environ.get(k) != "1" for k in _THREAD_VARS):
     env = dict(os.environ, **{k: "1" for k in _THREAD_VARS})
-    os.execve(sys.executable, [sys.executable, "-m", "planners.sogudiff.projection_perf", *sys.argv[1:]], env)
+    os.execve(sys.executable, [sys.executable, "-m", "bench.perf.projection", *sys.argv[1:]], env)
 
 import math  # noqa: E402
 import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from planners.sogudiff.projection import FeasibilityProjection, ProjectionConfig  # noqa: E402
+from planners.sogudiff.projection.ocp import FeasibilityProjection, ProjectionConfig  # noqa: E402
 
 
 def make_problem(rng: np.random.Generator, config: ProjectionConfig = ProjectionConfig(), n_cross: int = None):

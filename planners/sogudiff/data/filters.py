@@ -18,9 +18,9 @@ not be filtered this way: ``--axes`` limits the filter to the styled demonstrati
 axes (e.g. ``--axes prox``: the expert often realises prox = +1 by standing still, 0.23 m slower than
 neutral on average in the ``training`` stream, and guidance then stalls the robot at prox +1).
 
-    python -m planners.sogudiff.demos_filter data/demos/pass_encounters_12 \\
+    python -m planners.sogudiff.data.filters data/demos/pass_encounters_12 \\
         data/demos/pass_encounters_12_matched --max-loss 0.1
-    python -m planners.sogudiff.demos_filter data/demos/single_axis data/demos/single_axis_prox025 \\
+    python -m planners.sogudiff.data.filters data/demos/single_axis data/demos/single_axis_prox025 \\
         --max-loss 0.25 --axes prox
 
 The output directory gets the same shard layout (shard_00000.npz / .json, ..., generator.json) plus
@@ -39,7 +39,7 @@ from pathlib import Path
 import numpy as np
 
 from planners.base import STYLE_AXES
-from planners.sogudiff.dataset import ARMS, DemoDataset
+from planners.sogudiff.data.dataset import ARMS, DemoDataset
 
 FILTER_VERSION = 1
 
@@ -106,7 +106,7 @@ def filter_dir(src: Path, dst: Path, max_loss: float, axes=None) -> dict:
     axes = _check_axes(axes)
     shards = sorted(src.glob("shard_*.npz"))
     if not shards:
-        raise ValueError(f"{src}: no shard_*.npz files (expected a directory written by planners.sogudiff.demos)")
+        raise ValueError(f"{src}: no shard_*.npz files (expected a directory written by planners.sogudiff.data.demos)")
     if src.resolve() == dst.resolve():
         raise ValueError(f"{dst}: the output directory must differ from the source")
     params = {"version": FILTER_VERSION, "source": str(src), "max_loss": float(max_loss),

@@ -4,7 +4,7 @@ Paper Sec. IV-D ("a planner that samples a large set of candidate trajectories a
 selects, for each scene and style vector, those minimizing a weighted multi-term
 social and goal cost ... retaining several distinct low-cost candidates");
 algorithm and numbers from sogudiff-facts 3.6, objective from 3.5
-(:mod:`planners.sogudiff.cost`).
+(:mod:`planners.sogudiff.expert.cost`).
 
 Per scene (style independent):
 
@@ -52,7 +52,7 @@ from typing import Sequence
 import numpy as np
 
 from planners.base import validate_style
-from planners.sogudiff import cost as C
+from planners.sogudiff.expert import cost as C
 
 __all__ = ["ExpertBudget", "BUDGETS", "get_budget", "Mode", "ExpertResult", "SamplingExpert", "brake_controls",
            "control_pool", "warmup"]
@@ -299,7 +299,7 @@ class SamplingExpert:
         (x, y, vx, vy) or None; ``ped_mask [M]`` (optional) keeps only the True rows -
         pass it with zero-padded arrays such as ``Observation.ego_pedestrians()``, since a
         zero row is a person standing on the robot; ``occupancy_ego [50, 50]`` (0.2 m
-        cells, convention of :mod:`planners.sogudiff.cost`) or None; ``style`` 4 values
+        cells, convention of :mod:`planners.sogudiff.expert.cost`) or None; ``style`` 4 values
         in [-1, 1].
         """
         return self.plan_styles(v0, w0, goal_ego, peds_ego, occupancy_ego, [style], rng_seed, ped_mask=ped_mask)[0]

@@ -1,17 +1,17 @@
 """How strongly does a style label move the expert's plan?  A data check for the yield and group axes.
 
-    python -m planners.sogudiff.expert_axes --axis yield --suite geometric_100
-    python -m planners.sogudiff.expert_axes --axis yield --suite training --start 200000 --stop 200150
-    python -m planners.sogudiff.expert_axes --axis group --suite group_encounters --stop 40
+    python -m bench.diagnostics.expert_axes --axis yield --suite geometric_100
+    python -m bench.diagnostics.expert_axes --axis yield --suite training --start 200000 --stop 200150
+    python -m bench.diagnostics.expert_axes --axis group --suite group_encounters --stop 40
 
 For every matching scene the sampling expert plans at the axis' -1, 0 and +1 (other
 axes 0) and the best mode of each is measured open-loop with
-:func:`planners.sogudiff.openloop.scene_measures`: forward progress in the 1.55 s
+:func:`bench.diagnostics.openloop.scene_measures`: forward progress in the 1.55 s
 plan for yield (yielding = less), the smallest gap to a group's member segment for
 group (deferring = more), the planned clearance for prox.  A scene *responds* when
 the -1 and +1 plans differ by more than 0.2 m at some waypoint.  A model can only
 learn an axis from scenes where the expert responds.  (The pass axis has its own
-check, :mod:`planners.sogudiff.expert_side`.)
+check, :mod:`bench.diagnostics.expert_side`.)
 """
 
 from __future__ import annotations
@@ -42,12 +42,12 @@ def axis_response(axis: str, suite: str, start: int = 0, stop: Optional[int] = N
     """The expert's plans at ``axis`` = -1 / 0 / +1 on the matching scenes of ``suite[start:stop]``."""
     from envs.scenarios import get_scene, suite_size
     from envs.simulator import CrowdSim, SimConfig
-    from planners.sogudiff.demos import ego_conditioning
-    from planners.sogudiff.expert import SamplingExpert
-    from planners.sogudiff.openloop import scene_measures
+    from planners.sogudiff.data.demos import ego_conditioning
+    from planners.sogudiff.expert.sampling import SamplingExpert
+    from bench.diagnostics.openloop import scene_measures
 
     if axis not in MEASURES:
-        raise ValueError(f"axis = {axis!r}; allowed: {sorted(MEASURES)} (pass: planners.sogudiff.expert_side)")
+        raise ValueError(f"axis = {axis!r}; allowed: {sorted(MEASURES)} (pass: bench.diagnostics.expert_side)")
     size = suite_size(suite)
     stop = size if stop is None else int(stop)
     if stop is None:

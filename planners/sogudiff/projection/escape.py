@@ -22,7 +22,7 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from planners.sogudiff.projection import (FeasibilityProjection, ProjectionConfig, ProjectionResult,
+from planners.sogudiff.projection.ocp import (FeasibilityProjection, ProjectionConfig, ProjectionResult,
                                           obstacle_tracks, rk4_rollout)
 
 # a non-accepted escape is followed only if it keeps at least this much (m) more separation than stopping

@@ -89,13 +89,13 @@ class _Denoise(torch.nn.Module):
 
 
 class BF16Runner:
-    """The sampler of :class:`~planners.sogudiff.runtime.SamplerGraph` ``graph`` (built for the padded
+    """The sampler of :class:`~planners.sogudiff.runtime.sampler.SamplerGraph` ``graph`` (built for the padded
     batch) in bfloat16 with one compiled denoising step; ``__call__(feeds)`` takes the feeds of the real
     batch and returns ``[B, N, 2, 32]`` like the other runners."""
 
     def __init__(self, graph, threads: int):
         check_compiler()
-        from planners.sogudiff.runtime import torch_threads
+        from planners.sogudiff.runtime.sampler import torch_threads
 
         self._threads = torch_threads
         self.graph, self.threads = graph, int(threads)
@@ -109,7 +109,7 @@ class BF16Runner:
         self.c_eps = [torch.tensor(c, dtype=torch.float32) for c in graph.c_eps]
 
     def __call__(self, feeds: dict) -> np.ndarray:
-        from planners.sogudiff.runtime import _INPUTS
+        from planners.sogudiff.runtime.sampler import _INPUTS
 
         g = self.graph
         b = feeds["start"].shape[0]

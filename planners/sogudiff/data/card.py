@@ -1,11 +1,11 @@
 """Build ``manifest.json`` for a demonstration directory and print its data-set card.
 
-    python -m planners.sogudiff.demos_card data/demos/single_axis
+    python -m planners.sogudiff.data.card data/demos/single_axis
 
 The manifest lists the finished shards, counts per arm, style histograms per
 axis (10 bins over [-1, 1], non-zero values only), the stopping count, total
 generation time and the generator config (``generator.json``).  It is what
-:mod:`planners.sogudiff.dataset` reads.
+:mod:`planners.sogudiff.data.dataset` reads.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from planners.base import STYLE_AXES
-from planners.sogudiff.demos import ARMS
+from planners.sogudiff.data.demos import ARMS
 
 
 def build_manifest(root) -> dict:

@@ -40,7 +40,7 @@ Solvers (``ProjectionConfig.solver``)
   constant Gauss-Newton Hessian of the objective (``hess_lag``), 5 iterations.
 
 The CasADi variants are two orders of magnitude slower at this size (930 slacks);
-``python -m planners.sogudiff.projection_perf`` prints the distribution per variant.
+``python -m bench.perf.projection`` prints the distribution per variant.
 
 Acceptance (facts 6.4): solver status OK or iteration budget reached, the
 penetration depth r - sqrt(max(r^2 - max_slack, 0)) <= 0.1 m with max_slack the

@@ -2,11 +2,11 @@
 
 Each ``act`` builds the robot-centric conditioning from the observation (ego-frame
 goal, the 10 nearest pedestrians, the local map crop, the carried-over (v0, omega0)),
-runs :class:`planners.sogudiff.expert.SamplingExpert` for the current style and
+runs :class:`planners.sogudiff.expert.sampling.SamplingExpert` for the current style and
 executes the first 0.25 s of the best mode.  As in the paper's ablation ("run
 online as a policy, with an ensuing projection layer"), the best mode is by
 default passed through the same feasibility projection as SoGuDiff
-(:mod:`planners.sogudiff.projection`, 0.65 m clearance) and the command is the
+(:mod:`planners.sogudiff.projection.ocp`, 0.65 m clearance) and the command is the
 projected state at t = 0.25 s (sogudiff-facts 6.5), or a controlled stop when the
 projection is rejected; with ``use_projection=false`` the command is the
 expert's own planned (v, omega) at t = 0.25 s, clipped to the robot's limits.
@@ -33,8 +33,8 @@ class OnlineExpertPlanner(Planner):
 
     def __init__(self, style=(0.0, 0.0, 0.0, 0.0), budget: str = "default", seed: int = 0,
                  execute_time: float = 0.25, use_projection: bool = True):
-        from planners.sogudiff.expert import SamplingExpert, get_budget
-        from planners.sogudiff.projection import FeasibilityProjection
+        from planners.sogudiff.expert.sampling import SamplingExpert, get_budget
+        from planners.sogudiff.projection.ocp import FeasibilityProjection
 
         self.style = validate_style(style, name="style")
         get_budget(budget)
@@ -71,7 +71,7 @@ class OnlineExpertPlanner(Planner):
         xy = mode.traj_full[:, :2]
         stopped = 0.0
         if self._projection is not None:
-            from planners.sogudiff.projection import nearest_static_cells, projected_command
+            from planners.sogudiff.projection.ocp import nearest_static_cells, projected_command
 
             cells = nearest_static_cells(obs.local_map) if obs.has_map else np.zeros((0, 2))
             proj = self._projection.solve(xy, v0, w0, peds, cells)

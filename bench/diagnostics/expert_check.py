@@ -2,8 +2,8 @@
 
 Usage::
 
-    python -m planners.sogudiff.expert_check check  [--n-scenes 20] [--out DIR]
-    python -m planners.sogudiff.expert_check timing [--n-scenes 50] [--budget default]
+    python -m bench.diagnostics.expert_check check  [--n-scenes 20] [--out DIR]
+    python -m bench.diagnostics.expert_check timing [--n-scenes 50] [--budget default]
 
 Scenes come from the ``geometric`` style suite (``envs.scenarios.get_scene`` if
 the registry exists, else ``envs.scenarios.geometric.generate``), converted to the
@@ -51,8 +51,8 @@ from pathlib import Path
 import numpy as np
 
 from planners.base import STYLE_AXES
-from planners.sogudiff import cost as C
-from planners.sogudiff.expert import SamplingExpert, warmup
+from planners.sogudiff.expert import cost as C
+from planners.sogudiff.expert.sampling import SamplingExpert, warmup
 
 TTC_CAP = 5.0
 MIN_RATIO = 0.70

@@ -17,7 +17,7 @@ Two parts:
   that cross-attend to the encoded tokens (the key mask excludes absent
   pedestrian slots).
 
-Inference helpers (used by :mod:`planners.sogudiff.runtime`): everything that
+Inference helpers (used by :mod:`planners.sogudiff.runtime.sampler`): everything that
 depends only on the conditioning (token encoder, cross-attention keys and
 values) is computed once per planning step by :meth:`SoGuDiffModel.context_cache`;
 everything that depends only on the diffusion step (time MLP and the per-block
@@ -28,7 +28,7 @@ candidate instead of once per candidate and variant (``variants`` argument of
 
 Two sizes are configured in ``conf/sogudiff_model/``: ``paper`` (the facts'
 network, 22 M parameters, for GPUs) and ``default`` (0.68 M parameters, scaled
-down for a 2-core CPU; the latency budget is in :mod:`planners.sogudiff.runtime`).
+down for a 2-core CPU; the latency budget is in :mod:`planners.sogudiff.runtime.sampler`).
 The checkpoint format (EMA weights, config, normalisation statistics, code version)
 is at the end of this module.
 """
@@ -247,7 +247,7 @@ class ConditionEncoder(nn.Module):
                 index: Optional[torch.Tensor] = None):
         """Encode ``B'`` conditioning variants of ``B`` scenes.
 
-        Scene arrays are ``[B, ...]`` (normalised, see :mod:`planners.sogudiff.dataset`); ``style``,
+        Scene arrays are ``[B, ...]`` (normalised, see :mod:`planners.sogudiff.data.dataset`); ``style``,
         ``scene_keep`` and ``style_keep`` are ``[B', ...]`` and ``index [B']`` (default: ``B' = B``,
         one variant per scene) says which scene each variant belongs to, so the scene embeddings
         and the map CNN run once per scene.  Returns ``(tokens [B', 65, d], valid [B', 65])`` where
@@ -699,7 +699,7 @@ class SoGuDiffCheckpoint:
 
     model: SoGuDiffModel
     config: ModelConfig
-    norm_stats: "object"  # planners.sogudiff.dataset.NormStats
+    norm_stats: "object"  # planners.sogudiff.data.dataset.NormStats
     cfg_mode: str  # "union" (per_axis and joint guidance) or "joint" (joint guidance only)
     alphas_cumprod: "object"  # numpy [K] float64 (the DDPM schedule)
     step: int = 0
@@ -773,7 +773,7 @@ def load_checkpoint(path, device="cpu") -> SoGuDiffCheckpoint:
     """
     import numpy as np
 
-    from planners.sogudiff.dataset import NormStats
+    from planners.sogudiff.data.dataset import NormStats
 
     obj = read_checkpoint_dict(path)
     try:

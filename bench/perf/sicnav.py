@@ -8,9 +8,9 @@ variant.  Single-threaded: ``OMP_NUM_THREADS=1`` is set before CasADi is importe
 
 Usage::
 
-    python -m baselines.sicnav_perf                       # sicnav, sicnav_np, mpc_cvmm
-    python -m baselines.sicnav_perf --variants sicnav --episodes 4 --max-steps 60
-    python -m baselines.sicnav_perf --variants sicnav_symbolic --episodes 1   # all lines symbolic (slow)
+    python -m bench.perf.sicnav                       # sicnav, sicnav_np, mpc_cvmm
+    python -m bench.perf.sicnav --variants sicnav --episodes 4 --max-steps 60
+    python -m bench.perf.sicnav --variants sicnav_symbolic --episodes 1   # all lines symbolic (slow)
 """
 
 from __future__ import annotations

@@ -176,13 +176,13 @@ class DemoDataset:
     def __init__(self, data_dir, arms: Optional[Sequence[str]] = None):
         dirs = [data_dir] if isinstance(data_dir, (str, Path)) else list(data_dir)
         if not dirs:
-            raise ValueError("data_dir: an empty list; give a folder made by `python -m planners.sogudiff.demos` "
+            raise ValueError("data_dir: an empty list; give a folder made by `python -m planners.sogudiff.data.demos` "
                              "or a list of them")
         self.data_dirs = [Path(d) for d in dirs]
         for d in self.data_dirs:
             if not d.is_dir():
                 raise ValueError(f"data_dir = {str(d)!r} is not a directory; point data_dir at a folder made by "
-                                 f"`python -m planners.sogudiff.demos` (or a list of them)")
+                                 f"`python -m planners.sogudiff.data.demos` (or a list of them)")
         if len(set(self.data_dirs)) != len(self.data_dirs):
             raise ValueError(f"data_dir lists a folder twice: {[str(d) for d in self.data_dirs]}")
         if arms is not None:

@@ -1,0 +1,5 @@
+"""``python -m bench.perf <section>``: see :mod:`bench.perf`."""
+
+from bench.perf import main
+
+main()
