@@ -1,5 +1,5 @@
 # The CPU model: one guided sample (N=5 candidates, 20 DDIM steps, 6 conditioning variants) within
-# the 2-core latency budget (see planners/sogudiff/runtime.py, "Compute budget").  Same token layout as the
+# the 2-core latency budget (see planners/sogudiff/runtime/__init__.py, "Compute budget").  Same token layout as the
 # paper (65 tokens, 2-layer encoder); the U-Net runs on 16 two-waypoint patches (levels of length
 # 16/8/4) with one residual block per level, cross-attention at the coarsest level, the mid block
 # and the two coarsest up levels, additive skips, LayerNorm over channels and FiLM step modulation.

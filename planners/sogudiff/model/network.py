@@ -28,7 +28,7 @@ candidate instead of once per candidate and variant (``variants`` argument of
 
 Two sizes are configured in ``conf/sogudiff_model/``: ``paper`` (the facts'
 network, 22 M parameters, for GPUs) and ``default`` (0.68 M parameters, scaled
-down for a 2-core CPU; the latency budget is in :mod:`planners.sogudiff.runtime.sampler`).
+down for a 2-core CPU; the latency budget is in :mod:`planners.sogudiff.runtime`).
 The checkpoint format (EMA weights, config, normalisation statistics, code version)
 is at the end of this module.
 """

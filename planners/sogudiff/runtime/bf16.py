@@ -29,6 +29,8 @@ from typing import Sequence
 import numpy as np
 import torch
 
+from planners.sogudiff.runtime.graph import INPUTS, torch_threads
+
 MIN_BATCH = 4  # smaller batches run on the single-scene runtime (compiling for them does not pay)
 
 
@@ -89,14 +91,12 @@ class _Denoise(torch.nn.Module):
 
 
 class BF16Runner:
-    """The sampler of :class:`~planners.sogudiff.runtime.sampler.SamplerGraph` ``graph`` (built for the padded
+    """The sampler of :class:`~planners.sogudiff.runtime.graph.SamplerGraph` ``graph`` (built for the padded
     batch) in bfloat16 with one compiled denoising step; ``__call__(feeds)`` takes the feeds of the real
     batch and returns ``[B, N, 2, 32]`` like the other runners."""
 
     def __init__(self, graph, threads: int):
         check_compiler()
-        from planners.sogudiff.runtime.sampler import torch_threads
-
         self._threads = torch_threads
         self.graph, self.threads = graph, int(threads)
         unet = copy.deepcopy(graph.model.unet).to(torch.bfloat16).eval()
@@ -109,14 +109,12 @@ class BF16Runner:
         self.c_eps = [torch.tensor(c, dtype=torch.float32) for c in graph.c_eps]
 
     def __call__(self, feeds: dict) -> np.ndarray:
-        from planners.sogudiff.runtime.sampler import _INPUTS
-
         g = self.graph
         b = feeds["start"].shape[0]
-        rows = {k: _pad(feeds[k], g.b if k != "noise" else g.b * g.n) for k in _INPUTS}
+        rows = {k: _pad(feeds[k], g.b if k != "noise" else g.b * g.n) for k in INPUTS}
         with self._threads(self.threads), torch.inference_mode():
-            t = {k: torch.from_numpy(np.ascontiguousarray(rows[k])) for k in _INPUTS}
-            cond = {k: t[k] for k in _INPUTS[:6]}
+            t = {k: torch.from_numpy(np.ascontiguousarray(rows[k])) for k in INPUTS}
+            cond = {k: t[k] for k in INPUTS[:6]}
             kv, bias = g.model.context_cache(cond, t["style"][g.index], g.scene_keep, g.style_keep, g.index)
             kv, bias = _cast(kv, torch.bfloat16), _cast(bias, torch.bfloat16)
             x = t["noise"]

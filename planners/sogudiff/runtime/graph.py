@@ -1,0 +1,79 @@
+"""The guided DDIM sampler as one torch module, the names of its inputs and what every backend's runner is.
+
+A runner is built for one (batch size, variant set) and called with the prepared numpy feeds (the keys of
+:data:`INPUTS`); it returns the normalised samples ``[B, N, 2, 32]``.  Every backend imports this module and
+no other backend."""
+
+from __future__ import annotations
+
+from contextlib import contextmanager
+from typing import Protocol, Sequence
+
+import numpy as np
+import torch
+from torch import nn
+
+from planners.sogudiff.model.guidance import VARIANTS
+from planners.sogudiff.model.network import SoGuDiffModel
+
+#: the feeds of one sampler call, in the order of :meth:`SamplerGraph.forward`; the first six are the conditioning
+INPUTS = ("start", "goal", "obstacles", "obstacle_mask", "map", "has_map", "style", "coef", "noise")
+
+
+class Runner(Protocol):
+    """One backend's sampler for a fixed (batch size, variant set)."""
+
+    def __call__(self, feeds: dict) -> np.ndarray:
+        """Normalised samples ``[B, N, 2, 32]`` of the feeds :data:`INPUTS`."""
+
+
+class SamplerGraph(nn.Module):
+    """The complete guided DDIM sampler for fixed (B, N, variants, steps) as one module.
+
+    ``forward(start, goal, obstacles, obstacle_mask, map, has_map, style, coef, noise)`` with
+    normalised conditioning ``[B, ...]``, ``style [B, 4]``, ``coef [B, V]`` (guidance coefficients of
+    the chosen variants) and ``noise [B*N, 2, 32]``; returns the normalised samples ``[B, N, 2, 32]``.
+    """
+
+    def __init__(self, model: SoGuDiffModel, variant_ids: Sequence[int], mode: str, batch: int,
+                 num_samples: int, timesteps: np.ndarray, c_x: np.ndarray, c_eps: np.ndarray):
+        super().__init__()
+        self.model = model
+        variants = [VARIANTS[mode][i] for i in variant_ids]
+        self.b, self.v, self.n = int(batch), len(variants), int(num_samples)
+        scene_keep = torch.tensor([v.scene for v in variants], dtype=torch.bool)
+        style_keep = torch.tensor([v.style for v in variants], dtype=torch.bool)
+        self.register_buffer("scene_keep", scene_keep.repeat(self.b), persistent=False)
+        self.register_buffer("style_keep", style_keep.repeat(self.b, 1), persistent=False)
+        self.register_buffer("index", torch.arange(self.b).repeat_interleave(self.v), persistent=False)
+        self.c_x = [float(c) for c in c_x]
+        self.c_eps = [float(c) for c in c_eps]
+        device = next(model.parameters()).device
+        with torch.no_grad():
+            self.time_terms = [model.unet.time_cache(torch.tensor([int(t)], device=device)) for t in timesteps]
+
+    def forward(self, start, goal, obstacles, obstacle_mask, map, has_map, style, coef, noise):
+        b, v, n = self.b, self.v, self.n
+        cond = {"start": start, "goal": goal, "obstacles": obstacles, "obstacle_mask": obstacle_mask,
+                "map": map, "has_map": has_map}
+        kv, bias = self.model.context_cache(cond, style[self.index], self.scene_keep, self.style_keep, self.index)
+        coef = coef.reshape(b, v, 1, 1, 1)
+        x = noise
+        for terms, c_x, c_eps in zip(self.time_terms, self.c_x, self.c_eps):
+            eps = self.model.unet(x, terms, kv, bias, variants=v, group=n)
+            eps_hat = (eps.reshape(b, v, n, 2, -1) * coef).sum(1).reshape(b * n, 2, -1)
+            x = c_x * x + c_eps * eps_hat
+        return x.reshape(b, n, 2, -1)
+
+
+@contextmanager
+def torch_threads(n: int):
+    """Run with ``n`` intra-op threads, restoring the previous setting afterwards."""
+    old = torch.get_num_threads()
+    if n != old:
+        torch.set_num_threads(n)
+    try:
+        yield
+    finally:
+        if n != old:
+            torch.set_num_threads(old)
