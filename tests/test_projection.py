@@ -7,10 +7,10 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from planners.sogudiff.projection.ocp import (
-    FeasibilityProjection, ProjectionConfig, ProjectionResult, controlled_stop, extract_action,
-    nearest_static_cells, obstacle_tracks, projected_command, rk4_interval_jacobian, rk4_rollout,
-    warm_start_from_reference)
+from planners.sogudiff.projection.ocp import (FeasibilityProjection, ProjectionConfig, ProjectionResult,
+                                              controlled_stop, extract_action, nearest_static_cells, obstacle_tracks,
+                                              projected_command, warm_start_from_reference)
+from planners.sogudiff.projection.qp import rk4_interval_jacobian, rk4_rollout
 
 N = 31
 DT = 0.05

@@ -13,8 +13,8 @@ import yaml
 from planners.sogudiff.data.dataset import NormStats
 from planners.sogudiff.model.diffusion import (alphas_cumprod, ddim_coefficients, ddim_scheduler, ddim_timesteps,
                                                q_sample, train_scheduler)
-from planners.sogudiff.model.network import (MODEL_CODE_VERSION, ModelConfig, SoGuDiffCheckpoint, SoGuDiffModel,
-                                     checkpoint_dict, load_checkpoint, save_checkpoint)
+from planners.sogudiff.model.network import MODEL_CODE_VERSION, ModelConfig, SoGuDiffModel
+from planners.sogudiff.model.checkpoint import SoGuDiffCheckpoint, checkpoint_dict, load_checkpoint, save_checkpoint
 from planners.sogudiff.runtime.sampler import GuidedSampler
 
 CONF = Path(__file__).resolve().parents[1] / "conf" / "sogudiff_model"

@@ -13,7 +13,7 @@ import torch
 from hydra import compose, initialize_config_dir
 
 from planners.sogudiff.data.dataset import SCENE_ID_STRIDE, DemoDataset, EpochSampler
-from planners.sogudiff.model.network import load_checkpoint
+from planners.sogudiff.model.checkpoint import load_checkpoint
 from planners.sogudiff.runtime.sampler import GuidedSampler
 from planners.sogudiff.train import MASK_NAMES, Trainer, draw_masks, lr_factor, mask_probabilities, train
 

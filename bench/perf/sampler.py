@@ -19,8 +19,8 @@ import yaml
 from planners.sogudiff.data.dataset import NormStats
 from planners.sogudiff.model.diffusion import alphas_cumprod
 from planners.sogudiff.model.guidance import VARIANTS
-from planners.sogudiff.model.network import (ModelConfig, SoGuDiffCheckpoint, SoGuDiffModel, count_parameters,
-                                             load_checkpoint)
+from planners.sogudiff.model.network import ModelConfig, SoGuDiffModel, count_parameters
+from planners.sogudiff.model.checkpoint import SoGuDiffCheckpoint, load_checkpoint
 from planners.sogudiff.runtime.sampler import BACKENDS, GuidedSampler
 
 

@@ -41,8 +41,8 @@ from omegaconf import DictConfig, OmegaConf
 from planners.sogudiff.data.dataset import ARMS_FOR_CFG_MODE, DemoDataset, EpochSampler, NormStats
 from planners.sogudiff.model.diffusion import DiffusionConfig, alphas_cumprod, denoising_loss
 from planners.sogudiff.model.guidance import FULL, NULL, SCENE, AXES
-from planners.sogudiff.model.network import (ModelConfig, SoGuDiffModel, checkpoint_dict, count_parameters,
-                                     read_checkpoint_dict, save_checkpoint)
+from planners.sogudiff.model.network import ModelConfig, SoGuDiffModel, count_parameters
+from planners.sogudiff.model.checkpoint import checkpoint_dict, read_checkpoint_dict, save_checkpoint
 
 #: Mask categories of the structured dropout, in a fixed order (columns of the validation log).
 MASKS = (NULL, SCENE) + AXES + (FULL,)

@@ -22,8 +22,8 @@ from typing import Optional, Sequence
 
 import numpy as np
 
-from planners.sogudiff.projection.ocp import (FeasibilityProjection, ProjectionConfig, ProjectionResult,
-                                          obstacle_tracks, rk4_rollout)
+from planners.sogudiff.projection.ocp import FeasibilityProjection, ProjectionConfig, ProjectionResult, obstacle_tracks
+from planners.sogudiff.projection.qp import rk4_rollout
 
 # a non-accepted escape is followed only if it keeps at least this much (m) more separation than stopping
 ESCAPE_MARGIN = 0.05

@@ -16,7 +16,7 @@ import torch
 from planners.sogudiff.data.dataset import validate_cond
 from planners.sogudiff.model.diffusion import ddim_coefficients
 from planners.sogudiff.model.guidance import check_mode, guidance_coefficients, used_variants, validate_styles
-from planners.sogudiff.model.network import SoGuDiffCheckpoint, load_checkpoint
+from planners.sogudiff.model.checkpoint import SoGuDiffCheckpoint, load_checkpoint
 from planners.sogudiff.runtime.fused import FusedRunner, FusedUNet
 from planners.sogudiff.runtime.graph import SamplerGraph
 from planners.sogudiff.runtime.onnx_backend import OnnxRunner, export_onnx
@@ -49,7 +49,7 @@ BACKENDS = tuple(RUNNERS)
 class GuidedSampler:
     """N guided candidate trajectories per scene (the planner's diffusion stage).
 
-    ``checkpoint``: a path or a loaded :class:`~planners.sogudiff.model.network.SoGuDiffCheckpoint`.
+    ``checkpoint``: a path or a loaded :class:`~planners.sogudiff.model.checkpoint.SoGuDiffCheckpoint`.
     ``mode``: ``per_axis`` (eq. (2), 6 variants) or ``joint`` (3 variants); a joint-trained checkpoint
     only supports ``joint``.  ``style_weight``: w (scalar or one per axis, default 5), normalised
     over the active axes when ``normalize_weights``; ``scene_weight``: w_s (default 1).
