@@ -87,6 +87,8 @@ from typing import Optional
 import casadi as ca
 import numpy as np
 
+from envs.types import RobotLimits
+
 #: Replaces a masked-off inequality ``g <= 0`` (always satisfied; complementarity forces lambda = 0).
 INACTIVE_G = -1.0
 #: How the pedestrian-pedestrian half-planes of the lower level are built (see SicnavOCP).
@@ -180,11 +182,13 @@ class OcpSettings:
 
     horizon: int = 4
     dt: float = 0.25
-    v_min: float = 0.0
-    v_max: float = 1.0
-    omega_max: float = math.pi
-    dv_max: float = 0.375  # per step (1.5 m/s^2 x 0.25 s)
-    domega_max: float = math.pi * 0.25  # per step (pi rad/s^2 x 0.25 s)
+    # the defaults are those of envs.types.RobotLimits at dt = 0.25 s; SicnavConfig.ocp_settings derives them
+    # from the scene's limits
+    v_min: float = RobotLimits.v_min
+    v_max: float = RobotLimits.v_max
+    omega_max: float = RobotLimits.omega_max
+    dv_max: float = RobotLimits.accel_max * 0.25  # per step (1.5 m/s^2 x 0.25 s)
+    domega_max: float = RobotLimits.alpha_max * 0.25  # per step (pi rad/s^2 x 0.25 s)
     goal_weight: float = 1.0
     terminal_goal_weight: float = 100.0
     omega_weight: float = 0.1

@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 from omegaconf import OmegaConf
 
-from planners.sogudiff.data.demos import ARMS, draw_styles, generate_shard, generator_config
+from planners.sogudiff.data.demos import draw_styles, generate_shard, generator_config
+from planners.sogudiff.conditioning import ARMS
 from planners.sogudiff.data.card import build_manifest, card
 
 

@@ -42,7 +42,7 @@ def axis_response(axis: str, suite: str, start: int = 0, stop: Optional[int] = N
     """The expert's plans at ``axis`` = -1 / 0 / +1 on the matching scenes of ``suite[start:stop]``."""
     from envs.scenarios import get_scene, suite_size
     from envs.simulator import CrowdSim, SimConfig
-    from planners.sogudiff.data.demos import ego_conditioning
+    from planners.sogudiff.conditioning import ego_conditioning
     from planners.sogudiff.expert.sampling import SamplingExpert
     from bench.diagnostics.openloop import scene_measures
 

@@ -34,7 +34,7 @@ def side_flips(suite: str, start: int = 0, stop: Optional[int] = None, categorie
                goal_ahead_deg: Optional[float] = None, budget: str = "default") -> dict:
     """Expert passing sides at pass = +1 and -1 on the matching scenes of ``suite[start:stop]``."""
     from envs.scenarios import get_scene, suite_size
-    from planners.sogudiff.data.demos import ego_conditioning
+    from planners.sogudiff.conditioning import ego_conditioning
     from planners.sogudiff.expert.sampling import SamplingExpert
     from bench.diagnostics.openloop import scene_measures
 

@@ -29,8 +29,8 @@ from pathlib import Path
 import numpy as np
 
 from planners.base import STYLE_AXES
+from planners.sogudiff.conditioning import PLAN_DT as DT
 
-DT = 0.05
 STYLES = {"neutral": (0, 0, 0, 0)}
 for _i, _a in enumerate(STYLE_AXES):
     for _v in (-1, 1):
@@ -40,7 +40,7 @@ for _i, _a in enumerate(STYLE_AXES):
 
 
 def conditioning(scenes):
-    from planners.sogudiff.data.demos import ego_conditioning
+    from planners.sogudiff.conditioning import ego_conditioning
 
     rows = [ego_conditioning(s) for s in scenes]
     return {

@@ -38,7 +38,8 @@ import numpy as np
 import torch
 from omegaconf import DictConfig, OmegaConf
 
-from planners.sogudiff.data.dataset import ARMS_FOR_CFG_MODE, DemoDataset, EpochSampler, NormStats
+from planners.sogudiff.data.dataset import DemoDataset, EpochSampler, NormStats
+from planners.sogudiff.conditioning import ARMS_FOR_CFG_MODE
 from planners.sogudiff.model.diffusion import DiffusionConfig, alphas_cumprod, denoising_loss
 from planners.sogudiff.model.guidance import FULL, NULL, SCENE, AXES
 from planners.sogudiff.model.network import ModelConfig, SoGuDiffModel, count_parameters

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from planners.base import STYLE_AXES
-from planners.sogudiff.data.demos import ARMS
+from planners.sogudiff.conditioning import ARMS
 
 
 def build_manifest(root) -> dict:

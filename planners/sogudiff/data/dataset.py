@@ -41,18 +41,15 @@ from typing import Optional, Sequence
 import numpy as np
 import torch
 
-ARMS = {"neutral": 0, "axis": 1, "joint": 2, "corner": 3}
-#: Arms each training mode learns from (sogudiff-facts 3.7): single-axis labels for the released
-#: (union) model, joint labels for the ablation.
-ARMS_FOR_CFG_MODE = {"union": ("neutral", "axis"), "joint": ("neutral", "joint", "corner")}
+from planners.sogudiff.conditioning import ARMS, HORIZON, NUM_OBSTACLES, NUM_STYLE_AXES
 
 FIELDS = {
-    "traj_xy": ((32, 2), np.float32), "start": ((2,), np.float32), "goal": ((2,), np.float32),
-    "obstacles": ((10, 4), np.float32), "obstacle_mask": ((10,), np.bool_), "scene_map_index": ((), np.int32),
-    "has_map": ((), np.bool_), "style": ((4,), np.float32), "arm": ((), np.int8), "cost": ((), np.float32),
-    "stopping": ((), np.bool_), "scene_id": ((), np.int64), "mode": ((), np.int8),
+    "traj_xy": ((HORIZON, 2), np.float32), "start": ((2,), np.float32), "goal": ((2,), np.float32),
+    "obstacles": ((NUM_OBSTACLES, 4), np.float32), "obstacle_mask": ((NUM_OBSTACLES,), np.bool_),
+    "scene_map_index": ((), np.int32), "has_map": ((), np.bool_), "style": ((NUM_STYLE_AXES,), np.float32),
+    "arm": ((), np.int8), "cost": ((), np.float32), "stopping": ((), np.bool_), "scene_id": ((), np.int64),
+    "mode": ((), np.int8),
 }
-COND_KEYS = ("start", "goal", "obstacles", "obstacle_mask", "map", "has_map")
 STD_EPS = 1e-8
 
 
@@ -134,33 +131,6 @@ class NormStats:
     def denormalize_traj(self, x: np.ndarray) -> np.ndarray:
         """Normalised ``[..., 2, 32]`` -> metres ``[..., 32, 2]``."""
         return (np.swapaxes(np.asarray(x, np.float64), -1, -2) * self.traj_std + self.traj_mean).astype(np.float32)
-
-
-def validate_cond(cond: dict, batch: Optional[int] = None) -> int:
-    """Check a batched conditioning dict (keys, shapes, finiteness); returns the batch size B."""
-    if not isinstance(cond, dict):
-        raise ValueError(f"cond: expected a dict with keys {list(COND_KEYS)}, got {type(cond).__name__}")
-    missing = [k for k in COND_KEYS if k not in cond]
-    if missing:
-        raise ValueError(f"cond: missing key(s) {missing}; required keys are {list(COND_KEYS)}")
-    shapes = {"start": (2,), "goal": (2,), "obstacles": (10, 4), "obstacle_mask": (10,), "map": (50, 50),
-              "has_map": ()}
-    b = batch
-    for key, tail in shapes.items():
-        arr = np.asarray(cond[key])
-        if arr.ndim != len(tail) + 1 or tuple(arr.shape[1:]) != tail:
-            raise ValueError(f"cond[{key!r}]: expected shape [B, {', '.join(map(str, tail))}]".replace(", ]", "]")
-                             + f", got {arr.shape}")
-        if b is None:
-            b = arr.shape[0]
-        elif arr.shape[0] != b:
-            raise ValueError(f"cond[{key!r}]: batch size {arr.shape[0]} differs from {b}")
-        if arr.dtype.kind == "f" and not np.all(np.isfinite(arr[np.asarray(cond['obstacle_mask'], bool)]
-                                                             if key == "obstacles" else arr)):
-            raise ValueError(f"cond[{key!r}] has non-finite values")
-    if b == 0:
-        raise ValueError("cond: empty batch (B = 0)")
-    return int(b)
 
 
 #: Scene ids of the i-th directory of a multi-directory data set are offset by ``i * SCENE_ID_STRIDE`` so that

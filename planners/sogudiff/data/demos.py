@@ -51,12 +51,11 @@ import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
 from planners.base import STYLE_AXES as AXES
+from planners.sogudiff.conditioning import ARMS, ego_conditioning
 
 GENERATOR_VERSION = 1
-ARMS = {"neutral": 0, "axis": 1, "joint": 2, "corner": 3}
 ARM_CHOICES = ("single_axis", "joint")
 SOURCE_CHOICES = ("training", "training_encounters", "crossing_encounters", "group_encounters")
-NUM_SLOTS = 10
 
 
 def check_axes(axes) -> tuple[int, ...]:
@@ -86,20 +85,6 @@ def draw_styles(rng: np.random.Generator, arm: str, n: int, corner_prob: float =
         else:
             out.append((rng.uniform(-1.0, 1.0, size=4), ARMS["joint"]))
     return out
-
-
-def ego_conditioning(scene):
-    """Robot-centric conditioning of a scene at t = 0 (sogudiff-facts 3.7, 9.1).
-
-    Returns (start [2], goal [2], obstacles [10,4], mask [10], map [50,50] uint8, has_map)
-    from the simulator's own observation, so training and deployment share one convention.
-    """
-    from envs.simulator import CrowdSim, SimConfig
-
-    obs = CrowdSim(scene, SimConfig(num_observed=NUM_SLOTS)).observation()
-    start = np.array([obs.robot[3], obs.robot[4]], dtype=np.float32)
-    return (start, obs.ego_goal().astype(np.float32), obs.ego_pedestrians().astype(np.float32),
-            obs.pedestrian_mask.copy(), (obs.local_map > 0.5).astype(np.uint8), bool(obs.has_map))
 
 
 def generator_config(cfg: DictConfig) -> dict:

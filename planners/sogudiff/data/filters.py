@@ -39,7 +39,8 @@ from pathlib import Path
 import numpy as np
 
 from planners.base import STYLE_AXES
-from planners.sogudiff.data.dataset import ARMS, DemoDataset
+from planners.sogudiff.data.dataset import DemoDataset
+from planners.sogudiff.conditioning import ARMS
 
 FILTER_VERSION = 1
 

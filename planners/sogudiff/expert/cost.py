@@ -52,7 +52,10 @@ from typing import Optional
 import numpy as np
 from numba import njit
 
+from envs.types import RobotLimits
 from planners.base import STYLE_AXES, validate_style
+from planners.sogudiff.conditioning import HORIZON, MAP_CELLS, MAP_RES
+from planners.sogudiff.conditioning import PLAN_DT as DT
 
 __all__ = [
     "STYLE_AXES", "DT", "HORIZON", "V_MAX", "A_MAX", "W_MAX", "ALPHA_MAX", "R_C", "D_INT", "D_PER", "D_SOC",
@@ -66,12 +69,10 @@ __all__ = [
 # --------------------------------------------------------------------------------------
 # 3.1 constants
 # --------------------------------------------------------------------------------------
-DT = 0.05  #: plan step [s]
-HORIZON = 32  #: plan steps (1.6 s)
-V_MAX = 1.0  #: [m/s]
-A_MAX = 1.5  #: [m/s^2]
-W_MAX = math.pi  #: [rad/s]
-ALPHA_MAX = math.pi  #: [rad/s^2]
+V_MAX = RobotLimits.v_max  #: [m/s]
+A_MAX = RobotLimits.accel_max  #: [m/s^2]
+W_MAX = RobotLimits.omega_max  #: [rad/s]
+ALPHA_MAX = RobotLimits.alpha_max  #: [rad/s^2]
 R_ROBOT = 0.25
 R_HUMAN = 0.25
 R_C = 0.50  #: contact distance R_robot + R_human [m]
@@ -92,8 +93,6 @@ W_ZONE = D_PER - R_C  #: 0.72 m minimum zone width
 PROG_MAX = V_MAX * DT * HORIZON * (HORIZON + 1) / 2.0  #: 26.4
 JERK_MAX = 2.0 * A_MAX / DT  #: 60 m/s^3
 AJERK_MAX = 2.0 * ALPHA_MAX / DT  #: ~125.7 rad/s^3
-MAP_CELLS = 50
-MAP_RES = 0.2  #: [m/cell]
 MAP_CLEARANCE = 0.25  #: minimum clearance to occupied cells (hard constraint and FMM blocking) [m]
 PED_BLOCK_RADIUS = 0.5  #: pedestrian space-time footprint radius in the goal field [m]
 D_SAFE = R_C  #: hard pedestrian clearance [m]

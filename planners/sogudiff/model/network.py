@@ -44,13 +44,11 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
+from planners.sogudiff.conditioning import HORIZON, MAP_CELLS, NUM_OBSTACLES, NUM_STYLE_AXES
+
 #: Bump when a change to this file makes old checkpoints unloadable.
 MODEL_CODE_VERSION = 1
 
-NUM_OBSTACLES = 10
-MAP_SIZE = 50
-NUM_STYLE_AXES = 4
-HORIZON = 32
 
 
 @dataclass
@@ -171,7 +169,7 @@ class ModelConfig:
 
     @property
     def map_tokens(self) -> int:
-        side = MAP_SIZE
+        side = MAP_CELLS
         for _ in range(self.map_convs):
             side = (side + 1) // 2
         return side * side

@@ -64,6 +64,8 @@ from typing import Optional, Union
 
 import numpy as np
 
+from envs.types import RobotLimits
+from planners.sogudiff.conditioning import HORIZON, PLAN_DT
 from planners.sogudiff.projection.casadi_ref import CASADI_OK, CasadiNLP
 from planners.sogudiff.projection.qp import NU, NX, gn_sqp, rollout_nodes
 
@@ -85,19 +87,15 @@ SOLVERS = ("gn_sqp", "ipopt", "sqpmethod")
 class ProjectionConfig:
     """All constants of the projection OCP (facts 6.1-6.5) and the solver choice."""
 
-    horizon_intervals: int = 31  # N = T - 1
-    dt: float = 0.05
+    horizon_intervals: int = HORIZON - 1  # N = T - 1 = 31
+    dt: float = PLAN_DT
     rk4_steps: int = 2  # RK4 sub-steps per interval
     q_pos: float = 100.0  # W = diag(100, 100, 0.01, 0.01)
     r_control: float = 0.01
     q_terminal: float = 1.0  # W_N = diag(1, 1)
     slack_l1: float = 1e4  # z
     slack_l2: float = 10.0  # Z
-    v_min: float = 0.0
-    v_max: float = 1.0
-    omega_max: float = math.pi
-    accel_max: float = 1.5
-    alpha_max: float = math.pi
+    limits: RobotLimits = RobotLimits()  # the robot's unicycle limits (v, omega, a, alpha)
     num_pedestrian_slots: int = 10
     num_static_slots: int = 20
     clearance: float = 0.65  # centre-to-centre, 0.5 * 1.3
@@ -113,6 +111,8 @@ class ProjectionConfig:
     ipopt_max_iters: int = 500
 
     def __post_init__(self):
+        if not isinstance(self.limits, RobotLimits):
+            raise ValueError(f"ProjectionConfig.limits must be an envs.types.RobotLimits, got {self.limits!r}")
         ints = {"horizon_intervals": 1, "rk4_steps": 1, "num_pedestrian_slots": 0, "num_static_slots": 0,
                 "max_sqp_iters": 1, "qp_max_iters": 1, "ipopt_max_iters": 1}
         for name, lo in ints.items():
@@ -131,6 +131,26 @@ class ProjectionConfig:
             raise ValueError(f"ProjectionConfig.v_min must be finite and < v_max={self.v_max}, got {self.v_min!r}")
         if self.solver not in SOLVERS:
             raise ValueError(f"ProjectionConfig.solver must be one of {SOLVERS}, got {self.solver!r}")
+
+    @property
+    def v_min(self) -> float:
+        return self.limits.v_min
+
+    @property
+    def v_max(self) -> float:
+        return self.limits.v_max
+
+    @property
+    def omega_max(self) -> float:
+        return self.limits.omega_max
+
+    @property
+    def accel_max(self) -> float:
+        return self.limits.accel_max
+
+    @property
+    def alpha_max(self) -> float:
+        return self.limits.alpha_max
 
     @property
     def num_nodes(self) -> int:

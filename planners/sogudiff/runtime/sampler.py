@@ -13,7 +13,7 @@ from typing import Optional, Union
 import numpy as np
 import torch
 
-from planners.sogudiff.data.dataset import validate_cond
+from planners.sogudiff.conditioning import validate_cond
 from planners.sogudiff.model.diffusion import ddim_coefficients
 from planners.sogudiff.model.guidance import check_mode, guidance_coefficients, used_variants, validate_styles
 from planners.sogudiff.model.checkpoint import SoGuDiffCheckpoint, load_checkpoint
