@@ -556,7 +556,7 @@ class SicnavPlanner(Planner):
 
     def _ped_obstacle_lines(self, ocp, peds, pvel_ws, pxy_ws, radii) -> np.ndarray:
         """Static ORCA half-planes of each pedestrian at the warm-start states of steps 1..K-1 (envs.orca)."""
-        from envs.orca import _obstacle_lines
+        from envs.orca import obstacle_lines
 
         cfg = self.config
         K, M, n = cfg.horizon, ocp.M, peds.shape[0]
@@ -570,7 +570,7 @@ class SicnavPlanner(Planner):
             for k in range(1, K):
                 px, py = pxy_ws[i, k - 1]
                 vx, vy = pvel_ws[i, k - 1]
-                nl = _obstacle_lines(px, py, vx, vy, r, cfg.ped_max_speed, cfg.orca_time_horizon_obst,
+                nl = obstacle_lines(px, py, vx, vy, r, cfg.ped_max_speed, cfg.orca_time_horizon_obst,
                                      ob.vertices, ob.next, ob.prev, ob.unit_dir, ob.is_convex, idx, dist, lp, ld)
                 nl = min(nl, M)
                 out[i, k - 1, :nl, :2] = lp[:nl]

@@ -47,13 +47,6 @@ from envs.types import EpisodeLog, Outcome, Scene
 from planners.base import SceneInfo
 
 
-def scene_info(scene: Scene, config: SimConfig, seed: int, episode_id) -> SceneInfo:
-    return SceneInfo(goal=scene.goal.copy(), robot_radius=scene.robot_radius, dt=config.dt, limits=config.limits,
-                     occupancy=scene.occupancy, ped_goals=scene.ped_goals.copy(), ped_radii=scene.ped_radii.copy(),
-                     seed=seed, episode_id=episode_id, category=scene.category,
-                     extras={"suite": scene.suite, "index": scene.index})
-
-
 def episode_seed(base_seed: int, scene: Scene) -> int:
     """Per-episode planner seed in [0, 2^31): a fixed function of the run seed and the episode's (suite, index).
 
@@ -120,7 +113,7 @@ class _Episode:
 def _run_single(planner, scene: Scene, config: SimConfig, seed: int) -> EpisodeLog:
     ep = _Episode(CrowdSim(scene, config), (scene.suite, scene.index))
     try:
-        planner.reset(scene_info(scene, config, seed, episode_id=ep.episode_id))
+        planner.reset(SceneInfo.from_scene(scene, config, seed, episode_id=ep.episode_id))
     except Exception:
         ep.sim.mark_error(traceback.format_exc())
         return ep.log()
@@ -170,7 +163,7 @@ def _run_lockstep(planner, scenes: Iterator[Scene], config: SimConfig, base_seed
                 ep = _Episode(CrowdSim(scene, config), (scene.suite, scene.index, started))
                 started += 1
                 new.append(ep)
-                infos.append(scene_info(scene, config, episode_seed(base_seed, scene), ep.episode_id))
+                infos.append(SceneInfo.from_scene(scene, config, episode_seed(base_seed, scene), ep.episode_id))
             if new:
                 try:
                     planner.reset_batch(infos)

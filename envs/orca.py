@@ -384,7 +384,7 @@ def _lp3(lp, ld, n, num_obst, begin, radius, rx, ry, pp, pd):
 
 
 @njit(cache=True)
-def _obstacle_lines(px, py, vx, vy, r, vmax, tau_obst, ov, onext, oprev, odir, oconvex, ob_idx, ob_d, lp, ld):
+def obstacle_lines(px, py, vx, vy, r, vmax, tau_obst, ov, onext, oprev, odir, oconvex, ob_idx, ob_d, lp, ld):
     """Obstacle neighbours and their ORCA lines (RVO2 computeObstacleNeighbors + first half of
     computeNewVelocity).  Returns the number of lines written to lp/ld."""
     m = ov.shape[0]
@@ -612,7 +612,7 @@ def _orca_kernel(pos, vel, pref, radius, max_speed, active, dt, neighbor_dist, m
 
         nl = 0
         if m > 0:
-            nl = _obstacle_lines(px, py, vx, vy, ra, vmax, tau_obst, ov, onext, oprev, odir, oconvex,
+            nl = obstacle_lines(px, py, vx, vy, ra, vmax, tau_obst, ov, onext, oprev, odir, oconvex,
                                  ob_idx, ob_d, lp, ld)
         num_obst = nl
 

@@ -48,6 +48,16 @@ class SceneInfo:
     category: str = ""
     extras: dict = field(default_factory=dict)
 
+    @classmethod
+    def from_scene(cls, scene, sim_config, seed: int = 0, episode_id: Any = None) -> "SceneInfo":
+        """What a planner may know of ``scene`` (an ``envs.types.Scene``) simulated under ``sim_config``
+        (anything with ``dt`` and ``limits``, e.g. ``envs.simulator.SimConfig``), with the planner seed
+        ``seed`` and the episode's id."""
+        return cls(goal=scene.goal.copy(), robot_radius=scene.robot_radius, dt=sim_config.dt, limits=sim_config.limits,
+                   occupancy=scene.occupancy, ped_goals=scene.ped_goals.copy(), ped_radii=scene.ped_radii.copy(),
+                   seed=seed, episode_id=episode_id, category=scene.category,
+                   extras={"suite": scene.suite, "index": scene.index})
+
 
 @dataclass(frozen=True)
 class PlannerMetadata:

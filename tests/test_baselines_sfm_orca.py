@@ -247,11 +247,11 @@ def test_simulator_episodes_feasible_and_batch_equals_single(planner_cls):
 def test_simulator_head_on_and_static_wall(planner_cls):
     from envs.simulator import CrowdSim
 
-    from bench.runner import scene_info
+    from planners.base import SceneInfo
 
     def run(scene, planner):
         sim = CrowdSim(scene)
-        planner.reset(scene_info(scene, sim.config, 0, 0))
+        planner.reset(SceneInfo.from_scene(scene, sim.config, 0, 0))
         obs = sim.observation()
         while not sim.done:
             sim.step(*planner.act(obs))

@@ -9,7 +9,7 @@ import pytest
 
 from baselines.sicnav import GoalMatcher, SicnavConfig, SicnavPlanner, unicycle_rollout
 from baselines.sicnav_ocp import NumericOrcaLines, OcpSettings, SicnavOCP, make_orca_line_function
-from bench.runner import scene_info
+from planners.base import SceneInfo
 from envs.orca import OrcaParams, agent_orca_line, orca_velocities, preferred_velocities
 from envs.simulator import CrowdSim, SimConfig
 from tests.helpers import make_scene
@@ -156,7 +156,7 @@ def _crossing_scene():
 
 def _run(planner, scene, config=SimConfig(), max_steps=200):
     sim = CrowdSim(scene, config)
-    planner.reset(scene_info(scene, config, 0, 0))
+    planner.reset(SceneInfo.from_scene(scene, config, 0, 0))
     obs = sim.observation()
     actions, infos, min_sep = [], [], math.inf
     while not sim.done and len(actions) < max_steps:

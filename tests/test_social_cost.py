@@ -108,7 +108,7 @@ def test_g_prox_zero_at_minus_one_when_clear():
     peds = np.array([[1.5, 0.5, -0.5, 0.0], [1.0, -1.5, 0.0, 0.3], [3.0, 1.5, -0.8, -0.3]])
     feas = C.hard_feasible(s, peds)
     # the 55-step window clearance (plan + coasting tail)
-    px, py, _, _, times = C._window(s, C.K_TAIL, C.DT)
+    px, py, _, _, times = C.social_window(s, C.K_TAIL, C.DT)
     pj = peds[None, :, :2] + peds[None, :, 2:] * times[:, None, None]
     dmin = np.hypot(px[:, :, None] - pj[None, ..., 0], py[:, :, None] - pj[None, ..., 1]).min(axis=(1, 2))
     g = C.social_terms(s, peds, [-1, 0, 0, 0])["prox"]

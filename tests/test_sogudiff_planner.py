@@ -19,11 +19,11 @@ def planner():
 
 def start_episode(planner, episode_id):
     """Reset ``planner`` for ``geometric_100`` scene 50 under ``episode_id``; the scene's simulator."""
-    from bench.runner import scene_info
+    from planners.base import SceneInfo
     from envs.simulator import CrowdSim, SimConfig
 
     scene = get_scene("geometric_100", 50)
-    planner.reset(scene_info(scene, SimConfig(), 0, episode_id))
+    planner.reset(SceneInfo.from_scene(scene, SimConfig(), 0, episode_id))
     return CrowdSim(scene, SimConfig())
 
 
@@ -80,7 +80,8 @@ def test_fingerprint_is_the_checkpoint_content_hash(planner, tmp_path):
     import hashlib
     import shutil
 
-    from planners.sogudiff.planner import DEFAULT_CHECKPOINT, file_fingerprint
+    from planners.checkpoints import file_fingerprint
+    from planners.sogudiff.planner import DEFAULT_CHECKPOINT
 
     assert planner.fingerprint == hashlib.sha256(DEFAULT_CHECKPOINT.read_bytes()).hexdigest()[:16]
     copy = tmp_path / "copy.pt"

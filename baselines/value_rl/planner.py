@@ -31,6 +31,7 @@ from baselines.value_rl.state import (CrowdNavReward, lookahead_rewards, observa
 from envs.crowd_env import crowdnav_unicycle_actions
 from envs.types import Observation, RobotLimits
 from planners.base import Planner, PlannerMetadata, SceneInfo
+from planners.checkpoints import file_fingerprint
 
 CHECKPOINT_DIR = Path(__file__).resolve().parent / "checkpoints"
 
@@ -138,8 +139,6 @@ class ValueNetworkPlanner(Planner):
         ckpt = load_checkpoint(path)
         if ckpt["model"] != model:
             raise ValueError(f"{path} holds a {ckpt['model']!r} network, not {model!r}")
-        from planners.sogudiff.planner import file_fingerprint
-
         self.checkpoint = path
         self.fingerprint = file_fingerprint(path)
         self.metadata = PlannerMetadata(name=model, kinematics="unicycle")

@@ -206,7 +206,7 @@ class Trainer:
     # -- stage 1: imitation ------------------------------------------------------------------
     def imitation(self) -> None:
         from baselines.orca_planner import OrcaPlanner
-        from bench.runner import scene_info
+        from planners.base import SceneInfo
 
         cfg = self.cfg.il
         if int(cfg.episodes) == 0:
@@ -218,7 +218,7 @@ class Trainer:
         for k in range(int(cfg.episodes)):
             scene = training_scene(int(self.cfg.train_seed) + 10_000_000 + k)
             sim = CrowdSim(scene, self.sim_config)
-            planner.reset(scene_info(scene, self.sim_config, k, k))
+            planner.reset(SceneInfo.from_scene(scene, self.sim_config, k, k))
             observations, rewards = [], []
             obs = sim.observation()
             while not sim.done:

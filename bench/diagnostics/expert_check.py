@@ -174,7 +174,7 @@ def style_metrics(plan: np.ndarray, peds: np.ndarray) -> dict:
     if peds.shape[0] == 0:
         return out
     states = np.asarray(plan)[1:][None]
-    px, py, _, _, times = C._window(states, C.K_TAIL, C.DT)
+    px, py, _, _, times = C.social_window(states, C.K_TAIL, C.DT)
     xy = np.stack([px[0], py[0]], axis=1)
     H = C.HORIZON
     pj = peds[None, :, :2] + peds[None, :, 2:] * times[:, None, None]  # [T, M, 2]

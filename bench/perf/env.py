@@ -56,7 +56,7 @@ def bench_overhead(num_scenes: int = 100, repeats: int = 9) -> None:
 
     from baselines.orca_planner import OrcaPlanner
     from bench.evaluate import evaluate
-    from bench.runner import scene_info
+    from planners.base import SceneInfo
     from envs.scenarios import get_scene
     from envs.simulator import CrowdSim, SimConfig
 
@@ -66,7 +66,7 @@ def bench_overhead(num_scenes: int = 100, repeats: int = 9) -> None:
         for i in range(n):
             sc = get_scene("random_crowd", i)
             sim = CrowdSim(sc, cfg)
-            planner.reset(scene_info(sc, cfg, 0, i))
+            planner.reset(SceneInfo.from_scene(sc, cfg, 0, i))
             while not sim.done:
                 v, w = planner.act(sim.observation())
                 sim.step(v, w)

@@ -52,7 +52,7 @@ def scenes_with(num_pedestrians: int, count: int, suite: str = "random_crowd") -
 def measure(variant: str, scenes: list, max_steps: int) -> dict:
     """Closed-loop run of one variant; per-step statistics."""
     from baselines.sicnav import SicnavPlanner
-    from bench.runner import scene_info
+    from planners.base import SceneInfo
     from envs.simulator import CrowdSim, SimConfig
 
     planner = SicnavPlanner(**VARIANTS[variant])
@@ -62,7 +62,7 @@ def measure(variant: str, scenes: list, max_steps: int) -> dict:
     for sc in scenes:
         sim = CrowdSim(sc, SimConfig())
         t0 = time.perf_counter()
-        planner.reset(scene_info(sc, sim.config, 0, sc.index))  # builds the NLP for this pedestrian count
+        planner.reset(SceneInfo.from_scene(sc, sim.config, 0, sc.index))  # builds the NLP for this pedestrian count
         build_s = max(build_s, time.perf_counter() - t0)
         obs = sim.observation()
         steps = 0

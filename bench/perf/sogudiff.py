@@ -12,7 +12,7 @@ from bench.perf.common import print_table
 
 def bench_sogudiff(num_scenes: int = 8, steps: int = 20) -> None:
     """One SoGuDiff planning step (N=5, 20 DDIM steps, 6 variants, selection, projection), per stage."""
-    from bench.runner import scene_info
+    from planners.base import SceneInfo
     from envs.scenarios import get_scene
     from envs.simulator import CrowdSim, SimConfig
     from planners.sogudiff.planner import SoGuDiffPlanner
@@ -29,7 +29,7 @@ def bench_sogudiff(num_scenes: int = 8, steps: int = 20) -> None:
     stages, totals = {"sample_ms": [], "select_ms": [], "project_ms": []}, []
     for sc in scenes:
         sim = CrowdSim(sc, cfg)
-        planner.reset(scene_info(sc, cfg, 0, sc.index))
+        planner.reset(SceneInfo.from_scene(sc, cfg, 0, sc.index))
         for _ in range(steps):
             if sim.done:
                 break
@@ -59,7 +59,7 @@ def bench_sogudiff(num_scenes: int = 8, steps: int = 20) -> None:
         for B in (8, 32):
             batch_scenes = [get_scene("random_crowd", i) for i in range(B)]
             sims = [CrowdSim(sc, cfg) for sc in batch_scenes]
-            bp.reset_batch([scene_info(sc, cfg, 0, i) for i, sc in enumerate(batch_scenes)])
+            bp.reset_batch([SceneInfo.from_scene(sc, cfg, 0, i) for i, sc in enumerate(batch_scenes)])
             per, parts = [], {k: [] for k in stages}
             for j in range(11):
                 obs = [s.observation() for s in sims]

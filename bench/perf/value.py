@@ -14,7 +14,7 @@ def bench_value(num_scenes: int = 8, steps: int = 20, batch: int = 32) -> None:
     """One step of each value-network planner (81 lookahead states through the network), single vs batched."""
     from baselines.value_rl.networks import MODELS
     from baselines.value_rl.planner import ValueNetworkPlanner
-    from bench.runner import scene_info
+    from planners.base import SceneInfo
     from envs.scenarios import get_scene
     from envs.simulator import CrowdSim, SimConfig
 
@@ -26,7 +26,7 @@ def bench_value(num_scenes: int = 8, steps: int = 20, batch: int = 32) -> None:
         for i in range(num_scenes):
             sc = get_scene("random_crowd", i)
             sim = CrowdSim(sc, cfg)
-            planner.reset(scene_info(sc, cfg, 0, i))
+            planner.reset(SceneInfo.from_scene(sc, cfg, 0, i))
             for _ in range(steps):
                 if sim.done:
                     break
@@ -37,7 +37,7 @@ def bench_value(num_scenes: int = 8, steps: int = 20, batch: int = 32) -> None:
                 sim.step(v, w)
         scenes = [get_scene("random_crowd", i) for i in range(batch)]
         sims = [CrowdSim(sc, cfg) for sc in scenes]
-        planner.reset_batch([scene_info(sc, cfg, 0, i) for i, sc in enumerate(scenes)])
+        planner.reset_batch([SceneInfo.from_scene(sc, cfg, 0, i) for i, sc in enumerate(scenes)])
         per = []
         for _ in range(steps):
             live = [i for i, s in enumerate(sims) if not s.done]

@@ -64,18 +64,18 @@ OVERTAKE_GAP = 1.5
 FILLERS = (0, 4)
 
 
-def _walker(pl: "T._Placement", along: float, lateral: float, speed: float, toward: bool):
+def _walker(pl: "T.Placement", along: float, lateral: float, speed: float, toward: bool):
     """A pedestrian ``along`` m down the goal line, ``lateral`` m to its left, walking against (``toward``)
     or with the goal direction; ``None`` when it breaks a spawn rule."""
     d, p = pl.d, pl.perp
     x, y = along * d[0] + lateral * p[0], along * d[1] + lateral * p[1]
     sign = -1.0 if toward else 1.0
-    ux, uy = T._rot(sign * d[0], sign * d[1], pl.rng.normal(0.0, AIM_STD))
+    ux, uy = T.rotate(sign * d[0], sign * d[1], pl.rng.normal(0.0, AIM_STD))
     state = [x, y, ux * speed, uy * speed]
     return state if pl.admissible(*state) else None
 
 
-def _head_on(pl: "T._Placement") -> int:
+def _head_on(pl: "T.Placement") -> int:
     """Place the oncoming walkers; returns how many were placed."""
     rng = pl.rng
     along = rng.uniform(FIRST_ALONG[0], min(FIRST_ALONG[1], pl.length + 1.0))
@@ -92,7 +92,7 @@ def _head_on(pl: "T._Placement") -> int:
     return placed
 
 
-def _overtake(pl: "T._Placement") -> int:
+def _overtake(pl: "T.Placement") -> int:
     """Place the slower walkers ahead; returns how many were placed."""
     rng = pl.rng
     along = rng.uniform(*OVERTAKE_ALONG)
@@ -111,18 +111,18 @@ def _overtake(pl: "T._Placement") -> int:
 def ahead_start(rng: np.random.Generator, goal_distance=GOAL_DISTANCE, goal_bearing=GOAL_BEARING,
                 map_presence=MAP_PRESENCE, w0_std=W0_STD, w0_max=W0_MAX) -> dict:
     """Steps 1-3 of an encounter draw: a goal ahead, an optional procedural map, the robot's (v0, w0),
-    and the empty :class:`training._Placement` (key ``pl``)."""
+    and the empty :class:`training.Placement` (key ``pl``)."""
     dist = rng.uniform(*goal_distance)
     bearing = rng.uniform(-goal_bearing, goal_bearing)
     goal = np.clip(np.array([dist * math.cos(bearing), dist * math.sin(bearing)]), -T.POSITION_BOUND,
                    T.POSITION_BOUND)
     grid, map_type = maps.sample_procedural_map(goal, rng) if rng.random() < map_presence else (None, "none")
-    v0 = T._initial_speed(rng)
+    v0 = T.initial_speed(rng)
     w0 = float(np.clip(rng.normal(0.0, w0_std), -w0_max, w0_max))
-    return dict(goal=goal, grid=grid, map_type=map_type, v0=float(v0), w0=w0, pl=T._Placement(rng, grid, goal))
+    return dict(goal=goal, grid=grid, map_type=map_type, v0=float(v0), w0=w0, pl=T.Placement(rng, grid, goal))
 
 
-def finish_draw(pl: "T._Placement", fillers: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+def finish_draw(pl: "T.Placement", fillers: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
     """Steps 5-6 of an encounter draw: filler pedestrians, the ``training`` sanitising and the
     10-pedestrian cap; returns (states [N, 4], group ids [N])."""
     rng = pl.rng
@@ -130,13 +130,13 @@ def finish_draw(pl: "T._Placement", fillers: tuple[int, int]) -> tuple[np.ndarra
         spot = pl.random_spot()
         if spot is not None:
             pl.add(pl.make_pedestrian(*spot, toward_robot_prob=0.0, static=False))
-    T._sanitise(pl)
+    T.sanitise(pl)
     states = np.array(pl.peds, dtype=np.float64).reshape(-1, 4)
     groups = np.array(pl.groups, dtype=np.int64).reshape(-1)
     if len(states) > T.MAX_PEDESTRIANS:
         order = np.argsort(np.hypot(states[:, 0], states[:, 1]), kind="stable")[:T.MAX_PEDESTRIANS]
         states, groups = states[order], groups[order]
-    return states, T._clean_groups(groups)
+    return states, T.clean_groups(groups)
 
 
 def _attempt(rng: np.random.Generator) -> dict:
@@ -155,7 +155,7 @@ def encounter_scene(suite: str, index: int, seed: int, attempt_fn) -> Scene:
     draw, attempt, fallback = None, 0, False
     for attempt in range(T.MAX_SCENE_ATTEMPTS):
         draw = attempt_fn(np.random.default_rng([seed, attempt]))
-        if draw["encounter"] and T._reachable(draw):
+        if draw["encounter"] and T.draw_reachable(draw):
             break
     else:
         fallback = True

@@ -83,12 +83,12 @@ GROUP_LATERAL = 1.6
 GROUP_DRIFT_STD = 0.15
 
 
-def _point(pl: "T._Placement", along: float, lateral: float) -> tuple[float, float]:
+def _point(pl: "T.Placement", along: float, lateral: float) -> tuple[float, float]:
     d, p = pl.d, pl.perp
     return along * d[0] + lateral * p[0], along * d[1] + lateral * p[1]
 
 
-def _crossing(pl: "T._Placement") -> bool:
+def _crossing(pl: "T.Placement") -> bool:
     """Place the crossers (all or nothing); True when placed."""
     rng = pl.rng
     cx = rng.uniform(CONFLICT_ALONG[0], min(CONFLICT_ALONG[1], max(CONFLICT_ALONG[0], pl.length)))
@@ -106,7 +106,7 @@ def _crossing(pl: "T._Placement") -> bool:
         if abs(lat) > MAX_OFFSET:
             return False
         x, y = _point(pl, along, lat)
-        ux, uy = T._rot(heading * pl.perp[0], heading * pl.perp[1], rng.normal(0.0, CROSS_AIM_STD))
+        ux, uy = T.rotate(heading * pl.perp[0], heading * pl.perp[1], rng.normal(0.0, CROSS_AIM_STD))
         state = [x, y, ux * v, uy * v]
         if not pl.admissible(*state, members):
             return False
@@ -116,7 +116,7 @@ def _crossing(pl: "T._Placement") -> bool:
     return True
 
 
-def _group(pl: "T._Placement") -> bool:
+def _group(pl: "T.Placement") -> bool:
     """Place the group (all or nothing); True when placed."""
     rng = pl.rng
     sizes = list(GROUP_SIZES)

@@ -149,12 +149,12 @@ _BOX5 = np.ones((5, 5), dtype=bool)  # 0.3 m clearance on 0.2 m cells: ceil(0.3/
 _BOX3 = np.ones((3, 3), dtype=bool)  # 0.15 m clearance: 1 cell
 
 
-def _rot(x: float, y: float, angle: float) -> tuple[float, float]:
+def rotate(x: float, y: float, angle: float) -> tuple[float, float]:
     c, s = math.cos(angle), math.sin(angle)
     return c * x - s * y, s * x + c * y
 
 
-class _Placement:
+class Placement:
     """Pedestrians placed so far plus the spawn-rule checks against the robot, them and the map."""
 
     def __init__(self, rng: np.random.Generator, grid: Optional[np.ndarray], goal: np.ndarray):
@@ -255,7 +255,7 @@ class _Placement:
         rng = self.rng
         if rng.random() < toward_robot_prob:
             n = math.hypot(x, y) + 1e-6
-            dx, dy = _rot(-x / n, -y / n, rng.normal(0.0, math.pi / 9))
+            dx, dy = rotate(-x / n, -y / n, rng.normal(0.0, math.pi / 9))
         else:
             a = rng.uniform(0.0, 2 * math.pi)
             dx, dy = math.cos(a), math.sin(a)
@@ -290,7 +290,7 @@ class _Placement:
 # --------------------------------------------------------------------------------------
 # encounters (facts 2.5)
 # --------------------------------------------------------------------------------------
-def _oncoming(pl: _Placement):
+def _oncoming(pl: Placement):
     if pl.length < 1.5:
         return None
     rng, d, p = pl.rng, pl.d, pl.perp
@@ -300,13 +300,13 @@ def _oncoming(pl: _Placement):
         dist = max(1.1, min((V_MAX + speed) * t_meet, pl.length + 1.0, 6.5))
         lat = rng.normal(0.0, 0.45)
         x, y = dist * d[0] + lat * p[0], dist * d[1] + lat * p[1]
-        ux, uy = _rot(-d[0], -d[1], rng.normal(0.0, ONCOMING_AIM_STD))
+        ux, uy = rotate(-d[0], -d[1], rng.normal(0.0, ONCOMING_AIM_STD))
         if pl.admissible(x, y, ux * speed, uy * speed):
             return [x, y, ux * speed, uy * speed]
     return None
 
 
-def _overtake(pl: _Placement):
+def _overtake(pl: Placement):
     if pl.length < 1.2:
         return None
     rng, d, p = pl.rng, pl.d, pl.perp
@@ -316,13 +316,13 @@ def _overtake(pl: _Placement):
         gap = max(1.05, (V_MAX - speed) * t_catch)
         lat = rng.normal(0.0, 0.3)
         x, y = gap * d[0] + lat * p[0], gap * d[1] + lat * p[1]
-        ux, uy = _rot(d[0], d[1], rng.normal(0.0, ONCOMING_AIM_STD))
+        ux, uy = rotate(d[0], d[1], rng.normal(0.0, ONCOMING_AIM_STD))
         if pl.admissible(x, y, ux * speed, uy * speed):
             return [x, y, ux * speed, uy * speed]
     return None
 
 
-def _timed_crossing(pl: _Placement):
+def _timed_crossing(pl: Placement):
     """A crosser that reaches the robot's path at the robot's own arrival time t_meet in [0.35, 1.6] s."""
     if pl.length < 1.0:
         return None
@@ -342,13 +342,13 @@ def _timed_crossing(pl: _Placement):
         n = math.hypot(tx, ty)
         if n < 0.5:
             continue
-        ux, uy = _rot(tx / n, ty / n, rng.normal(0.0, math.radians(10.0)))
+        ux, uy = rotate(tx / n, ty / n, rng.normal(0.0, math.radians(10.0)))
         if pl.admissible(x, y, ux * speed, uy * speed):
             return [x, y, ux * speed, uy * speed]
     return None
 
 
-def _rear(pl: _Placement):
+def _rear(pl: Placement):
     """A pedestrian behind the robot walking toward a point U(0.5, 2) m ahead on its path (+-N(0, 30 deg))."""
     rng, d, p = pl.rng, pl.d, pl.perp
     for _ in range(MAX_PLACEMENT_ATTEMPTS):
@@ -360,17 +360,17 @@ def _rear(pl: _Placement):
     return None
 
 
-def _rear_velocity(pl: _Placement, x: float, y: float) -> list[float]:
+def _rear_velocity(pl: Placement, x: float, y: float) -> list[float]:
     rng, d = pl.rng, pl.d
     a = rng.uniform(0.5, 2.0)
     tx, ty = a * d[0] - x, a * d[1] - y
     n = math.hypot(tx, ty) + 1e-6
-    ux, uy = _rot(tx / n, ty / n, rng.normal(0.0, math.pi / 6))
+    ux, uy = rotate(tx / n, ty / n, rng.normal(0.0, math.pi / 6))
     s = pl.ped_speed()
     return [x, y, ux * s, uy * s]
 
 
-def _near_goal(pl: _Placement):
+def _near_goal(pl: Placement):
     rng, g = pl.rng, pl.goal
     for _ in range(MAX_PLACEMENT_ATTEMPTS):
         r, th = rng.uniform(0.7, 1.2), rng.uniform(0.0, 2 * math.pi)
@@ -380,7 +380,7 @@ def _near_goal(pl: _Placement):
     return None
 
 
-def _walking_group(pl: _Placement, sizes: tuple[int, int]) -> list:
+def _walking_group(pl: Placement, sizes: tuple[int, int]) -> list:
     """2-4 people abreast across a shared velocity, members N(0, 0.04) apart in velocity (facts 2.5)."""
     if pl.length < 1.2:
         return []
@@ -392,18 +392,18 @@ def _walking_group(pl: _Placement, sizes: tuple[int, int]) -> list:
         r = rng.random()
         if r < 0.45:  # crossing
             sgn = -1.0 if rng.random() < 0.5 else 1.0
-            gx, gy = _rot(sgn * p[0], sgn * p[1], rng.normal(0.0, math.radians(12.0)))
+            gx, gy = rotate(sgn * p[0], sgn * p[1], rng.normal(0.0, math.radians(12.0)))
             d_i = max(1.05, rng.uniform(0.7, 1.0) * V_MAX * t_meet)
             lat = rng.normal(0.0, 0.25)
             mx, my = d_i * d[0] + lat * p[0], d_i * d[1] + lat * p[1]
             ax, ay = mx - gx * speed * t_meet, my - gy * speed * t_meet
         elif r < 0.80:  # oncoming
-            gx, gy = _rot(-d[0], -d[1], rng.normal(0.0, math.radians(10.0)))
+            gx, gy = rotate(-d[0], -d[1], rng.normal(0.0, math.radians(10.0)))
             along = max(1.3, (V_MAX + speed) * t_meet)
             lat = rng.normal(0.0, 0.25)
             ax, ay = along * d[0] + lat * p[0], along * d[1] + lat * p[1]
         else:  # same direction
-            gx, gy = _rot(d[0], d[1], rng.normal(0.0, math.radians(10.0)))
+            gx, gy = rotate(d[0], d[1], rng.normal(0.0, math.radians(10.0)))
             along = max(1.05, (V_MAX - speed) * t_meet + 0.5)
             lat = rng.normal(0.0, 0.25)
             ax, ay = along * d[0] + lat * p[0], along * d[1] + lat * p[1]
@@ -425,7 +425,7 @@ def _walking_group(pl: _Placement, sizes: tuple[int, int]) -> list:
     return []
 
 
-def _standing_group(pl: _Placement) -> list:
+def _standing_group(pl: Placement) -> list:
     """2-3 static people U(0.7, 1.5) apart near the path, 70 % of the time across it (facts 2.5)."""
     if pl.length < 1.2:
         return []
@@ -436,7 +436,7 @@ def _standing_group(pl: _Placement) -> list:
         lat = rng.normal(0.0, 0.25)
         cx, cy = along * d[0] + lat * p[0], along * d[1] + lat * p[1]
         if rng.random() < 0.7:
-            ux, uy = _rot(p[0], p[1], rng.normal(0.0, math.radians(20.0)))
+            ux, uy = rotate(p[0], p[1], rng.normal(0.0, math.radians(20.0)))
         else:
             a = rng.uniform(0.0, 2 * math.pi)
             ux, uy = math.cos(a), math.sin(a)
@@ -465,14 +465,14 @@ def _filler_count(rng: np.random.Generator) -> int:
     return int(rng.integers(7, MAX_PEDESTRIANS + 1))
 
 
-def _fill(pl: _Placement, frozen: bool) -> None:
+def _fill(pl: Placement, frozen: bool) -> None:
     for _ in range(max(0, _filler_count(pl.rng) - len(pl.peds))):
         spot = pl.random_spot()
         if spot is not None:
             pl.add(pl.make_pedestrian(*spot, toward_robot_prob=0.0, static=frozen))
 
 
-def _hard(pl: _Placement, threat: str, frozen: bool) -> None:
+def _hard(pl: Placement, threat: str, frozen: bool) -> None:
     rng = pl.rng
 
     def add(state):
@@ -524,7 +524,7 @@ def _hard(pl: _Placement, threat: str, frozen: bool) -> None:
     _fill(pl, frozen)
 
 
-def _medium(pl: _Placement, frozen: bool) -> None:
+def _medium(pl: Placement, frozen: bool) -> None:
     rng = pl.rng
     if rng.random() < 0.3:
         pl.add_group(_walking_group(pl, (2, 3)), frozen)
@@ -535,7 +535,7 @@ def _medium(pl: _Placement, frozen: bool) -> None:
     _fill(pl, frozen)
 
 
-def _easy(pl: _Placement, frozen: bool) -> None:
+def _easy(pl: Placement, frozen: bool) -> None:
     for _ in range(int(pl.rng.integers(0, MAX_PEDESTRIANS + 1))):
         spot = pl.random_spot()
         if spot is not None:
@@ -543,7 +543,7 @@ def _easy(pl: _Placement, frozen: bool) -> None:
             pl.add([s[0], s[1], s[2] * 0.3, s[3] * 0.3])
 
 
-def _at_goal(pl: _Placement) -> None:
+def _at_goal(pl: Placement) -> None:
     for _ in range(int(pl.rng.integers(0, 5))):
         spot = pl.random_spot()
         if spot is not None and math.hypot(*spot) >= 1.5:
@@ -551,7 +551,7 @@ def _at_goal(pl: _Placement) -> None:
             pl.add(pl.make_pedestrian(*spot, toward_robot_prob=0.0, static=standing))
 
 
-def _sanitise(pl: _Placement) -> None:
+def sanitise(pl: Placement) -> None:
     """Re-aim (8 tries), slow to 0.3 x, or freeze every pedestrian that breaks a dynamic spawn rule."""
     rng = pl.rng
     for ped in pl.peds:
@@ -584,7 +584,7 @@ def _goal_distance(rng: np.random.Generator) -> float:
     return rng.uniform(5.0, 7.0)
 
 
-def _initial_speed(rng: np.random.Generator) -> float:
+def initial_speed(rng: np.random.Generator) -> float:
     r = rng.random()
     if r < 0.15:
         return 0.0
@@ -613,10 +613,10 @@ def _attempt(rng: np.random.Generator) -> dict:
         v0, w0 = rng.uniform(0.0, 0.3), rng.uniform(-0.5, 0.5)
         frozen = False
     else:
-        v0, w0 = _initial_speed(rng), rng.uniform(-math.pi, math.pi)
+        v0, w0 = initial_speed(rng), rng.uniform(-math.pi, math.pi)
         frozen = rng.random() < STATIC_FIELD_PROB
 
-    pl = _Placement(rng, grid, goal)
+    pl = Placement(rng, grid, goal)
     threat = tier
     if tier == "at_goal":
         _at_goal(pl)
@@ -635,18 +635,18 @@ def _attempt(rng: np.random.Generator) -> dict:
     keep = [i for i, s in enumerate(pl.peds) if not pl.map_blocks(s[0], s[1])]
     pl.peds = [pl.peds[i] for i in keep]
     pl.groups = [pl.groups[i] for i in keep]
-    _sanitise(pl)
+    sanitise(pl)
     states = np.array(pl.peds, dtype=np.float64).reshape(-1, 4)
     groups = np.array(pl.groups, dtype=np.int64)
     if len(states) > MAX_PEDESTRIANS:
         order = np.argsort(np.hypot(states[:, 0], states[:, 1]), kind="stable")[:MAX_PEDESTRIANS]
         states, groups = states[order], groups[order]
-    groups = _clean_groups(groups)
+    groups = clean_groups(groups)
     return dict(tier=tier, threat=threat, category=category, frozen=bool(frozen), goal=goal, grid=grid,
                 map_type=map_type, v0=float(v0), w0=float(w0), states=states, groups=groups)
 
 
-def _clean_groups(groups: np.ndarray) -> np.ndarray:
+def clean_groups(groups: np.ndarray) -> np.ndarray:
     """Renumber group ids 0, 1, ... in order of appearance; a group left with one member becomes -1."""
     out = np.full(groups.shape, -1, dtype=np.int64)
     next_id = 0
@@ -676,7 +676,7 @@ def _keep_for_mix(draw: dict, rng: np.random.Generator) -> bool:
     return rng.random() < TRIVIAL_MAP_KEEP_PROB
 
 
-def _reachable(draw: dict) -> bool:
+def draw_reachable(draw: dict) -> bool:
     states = draw["states"]
     if len(states) == 0:
         return True  # the map alone was checked when it was drawn
@@ -694,7 +694,7 @@ def generate(index: int, non_trivial_mix: bool = False) -> Scene:
         rng = np.random.default_rng([seed, attempt])
         draw = _attempt(rng)
         draw["non_trivial"] = line_of_sight_blocked(draw["grid"], draw["goal"])
-        if _reachable(draw) and (not non_trivial_mix or _keep_for_mix(draw, rng)):
+        if draw_reachable(draw) and (not non_trivial_mix or _keep_for_mix(draw, rng)):
             break
     else:
         fallback = True

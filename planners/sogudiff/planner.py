@@ -43,6 +43,7 @@ import numpy as np
 
 from envs.types import Observation
 from planners.base import Planner, PlannerMetadata, SceneInfo, validate_style
+from planners.checkpoints import file_fingerprint
 
 CHECKPOINT_DIR = Path(__file__).resolve().parent / "checkpoints"
 DEFAULT_CHECKPOINT = CHECKPOINT_DIR / "sogudiff_default.pt"
@@ -56,17 +57,6 @@ class _EpisodeState:
     plan_world: Optional[np.ndarray] = None
     candidates_world: Optional[np.ndarray] = None
     info: dict = field(default_factory=dict)
-
-
-def file_fingerprint(path: Path, length: int = 16) -> str:
-    """The first ``length`` hex digits of the SHA-256 of a file (the checkpoint's identity in result stores)."""
-    import hashlib
-
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()[:length]
 
 
 def shipped_checkpoints() -> list[str]:

@@ -161,7 +161,7 @@ def _check_states(states) -> np.ndarray:
     return np.ascontiguousarray(arr)
 
 
-def _check_peds(peds) -> np.ndarray:
+def check_peds(peds) -> np.ndarray:
     if peds is None:
         return np.zeros((0, 4))
     arr = np.asarray(peds, dtype=np.float64)
@@ -235,7 +235,7 @@ def rollout(x0, controls, dt: float = DT) -> np.ndarray:
 # --------------------------------------------------------------------------------------
 # 3.3 / 3.4 social terms: numpy reference (readable spec)
 # --------------------------------------------------------------------------------------
-def _window(states: np.ndarray, k_tail: int, dt: float):
+def social_window(states: np.ndarray, k_tail: int, dt: float):
     """Robot positions and velocities over the social window: plan steps then the coasting tail.
 
     Tail (facts 3.3): the robot keeps its terminal heading and speed and moves in a
@@ -372,7 +372,7 @@ def _social_terms_numpy(states, peds, sc: StyleScales, k_tail: int, dt: float) -
     M = peds.shape[0]
     if M == 0:
         return out
-    px, py, vx, vy, times = _window(states, k_tail, dt)  # [B, T]
+    px, py, vx, vy, times = social_window(states, k_tail, dt)  # [B, T]
     pjx = peds[None, :, 0] + peds[None, :, 2] * times[:, None]  # [T, M]
     pjy = peds[None, :, 1] + peds[None, :, 3] * times[:, None]
     speed, hx, hy, moving, gate_dir = _ped_frames(peds)
@@ -613,7 +613,7 @@ def social_terms(states, peds, style, *, k_tail: int = K_TAIL, dt: float = DT, b
     """
     sc = style_scales(style)
     states = _check_states(states)
-    peds = _check_peds(peds)
+    peds = check_peds(peds)
     if backend == "numba":
         arr, _ = _social_fast(states, peds, sc, k_tail, dt)
     elif backend == "numpy":
@@ -641,7 +641,7 @@ def _min_ped_distance_kernel(states, peds, dt, out):
 def min_ped_distance(states, peds, dt: float = DT) -> np.ndarray:
     """Minimum robot-pedestrian centre distance over the plan steps 1..H ([B]; +inf with no pedestrians)."""
     states = _check_states(states)
-    peds = _check_peds(peds)
+    peds = check_peds(peds)
     out = np.full(states.shape[0], np.inf)
     if peds.shape[0]:
         _min_ped_distance_kernel(states, peds, float(dt), out)
@@ -879,7 +879,7 @@ class GoalField:
                 self.subgoal = np.array([em.X[r, c], em.Y[r, c]])
         field_free = em.geodesic_from(self.subgoal)
         self.field = field_free
-        peds = _check_peds(peds)
+        peds = check_peds(peds)
         if use_ped_blockers and peds.shape[0]:
             t_arr = geo_robot / V_MAX
             near = np.isfinite(t_arr) & (t_arr <= T_LOOK)
@@ -959,7 +959,7 @@ def evaluate(states, peds, style, field: GoalField, x0=(0.0, 0.0, 0.0, 0.0, 0.0)
     """
     sc = style_scales(style)
     states = _check_states(states)
-    peds = _check_peds(peds)
+    peds = check_peds(peds)
     x0 = _check_x0(x0)
     soc, min_d = _social_fast(states, peds, sc, k_tail, dt)
     terms = {name: soc[q] for q, name in enumerate(SOCIAL_TERMS)}

@@ -320,7 +320,7 @@ class SamplingExpert:
                 raise ValueError(f"ped_mask: expected shape ({raw.shape[0] if raw.ndim == 2 else '?'},) matching "
                                  f"peds_ego {raw.shape}, got {mask.shape}")
             peds_ego = raw[mask.astype(bool)]
-        peds = C._check_peds(peds_ego)
+        peds = C.check_peds(peds_ego)
         if occupancy_ego is not None:
             occ = np.asarray(occupancy_ego)
             if occ.shape != (C.MAP_CELLS, C.MAP_CELLS):
