@@ -41,27 +41,29 @@ ENV_ID = SOCIAL_NAV_ID
 
 @dataclass(frozen=True)
 class RewardConfig:
-    """CrowdNav reward (baselines-facts 1.4), plus optional potential-based progress shaping.
+    """CrowdNav's reward, plus optional potential-based progress shaping.
 
     success +1, collision (agent or map) -0.25, timeout 0; while the swept
     clearance ``dmin`` is below ``discomfort_dist`` the step earns
     ``(dmin - discomfort_dist) * discomfort_scale * dt``; ``progress_weight * (d_prev - d_now)``
-    adds DS-RNN's potential-based goal shaping (0 = off, CrowdNav's default).
+    adds DS-RNN's potential-based goal shaping (0 = off, CrowdNav's default).  ``timeout = None``
+    scores the timeout step like any running step (the discomfort term, else 0): the value-RL
+    trainer's convention.  The value-network planners' one-step lookahead reads the same fields.
     """
 
     success: float = 1.0
     collision: float = -0.25
-    timeout: float = 0.0
+    timeout: Optional[float] = 0.0
     discomfort_dist: float = 0.2
     discomfort_scale: float = 0.5
     progress_weight: float = 0.0
 
-    def __call__(self, result: StepResult, dt: float, progress: float) -> float:
+    def __call__(self, result: StepResult, dt: float, progress: float = 0.0) -> float:
         if result.outcome is Outcome.SUCCESS:
             r = self.success
         elif result.outcome.is_collision:
             r = self.collision
-        elif result.outcome is Outcome.TIMEOUT:
+        elif result.outcome is Outcome.TIMEOUT and self.timeout is not None:
             r = self.timeout
         elif result.min_separation < self.discomfort_dist:
             r = (result.min_separation - self.discomfort_dist) * self.discomfort_scale * dt

@@ -23,11 +23,9 @@ from envs.geometry import wrap_angle
 from envs.types import RobotLimits
 
 
-def enforce_limits(v: float, omega: float, v_prev: float, omega_prev: float, dt: float,
-                   limits: RobotLimits) -> tuple[float, float]:
-    """Clip a commanded (v, omega) to the speed, turn-rate and acceleration limits."""
-    if not (math.isfinite(v) and math.isfinite(omega)):
-        raise ValueError(f"action must be finite, got (v, omega) = ({v!r}, {omega!r})")
+def command_bounds(v_prev: float, omega_prev: float, dt: float,
+                   limits: RobotLimits) -> tuple[float, float, float, float]:
+    """``(v_lo, v_hi, omega_lo, omega_hi)``: the commands reachable in one step of ``dt`` from (v_prev, omega_prev)."""
     dv = limits.accel_max * dt
     dw = limits.alpha_max * dt
     v_lo = max(limits.v_min, v_prev - dv)
@@ -38,6 +36,15 @@ def enforce_limits(v: float, omega: float, v_prev: float, omega_prev: float, dt:
     w_hi = min(limits.omega_max, omega_prev + dw)
     if w_lo > w_hi:
         w_lo = w_hi = min(max(omega_prev, -limits.omega_max), limits.omega_max)
+    return v_lo, v_hi, w_lo, w_hi
+
+
+def enforce_limits(v: float, omega: float, v_prev: float, omega_prev: float, dt: float,
+                   limits: RobotLimits) -> tuple[float, float]:
+    """Clip a commanded (v, omega) to the speed, turn-rate and acceleration limits."""
+    if not (math.isfinite(v) and math.isfinite(omega)):
+        raise ValueError(f"action must be finite, got (v, omega) = ({v!r}, {omega!r})")
+    v_lo, v_hi, w_lo, w_hi = command_bounds(v_prev, omega_prev, dt, limits)
     return float(min(max(v, v_lo), v_hi)), float(min(max(omega, w_lo), w_hi))
 
 
@@ -45,3 +52,19 @@ def unicycle_step(state: np.ndarray, v: float, omega: float, dt: float) -> np.nd
     """One CrowdNav unicycle step from ``state = (x, y, theta, v, omega)`` with an applied (v, omega)."""
     theta = float(wrap_angle(state[2] + omega * dt))
     return np.array([state[0] + v * dt * math.cos(theta), state[1] + v * dt * math.sin(theta), theta, v, omega])
+
+
+def unicycle_steps(state: np.ndarray, v: np.ndarray, omega: np.ndarray, dt: float) -> np.ndarray:
+    """:func:`unicycle_step` for many applied commands at once: states ``[A, 5]`` after ``v [A]``, ``omega [A]``."""
+    x, y, theta = (float(c) for c in state[:3])
+    th = wrap_angle(theta + omega * dt)
+    return np.stack([x + v * dt * np.cos(th), y + v * dt * np.sin(th), th, v, omega], axis=1)
+
+
+def step_commands(state: np.ndarray, actions: np.ndarray, dt: float, limits: RobotLimits) -> np.ndarray:
+    """Next states ``[A, 5]`` for commanded ``actions [A, 2]`` = (v, omega) from ``state (5,)``: the clipping
+    of :func:`enforce_limits`, then the unicycle step, for every command at once."""
+    v_lo, v_hi, w_lo, w_hi = command_bounds(float(state[3]), float(state[4]), dt, limits)
+    v = np.clip(np.asarray(actions[:, 0], dtype=np.float64), v_lo, v_hi)
+    w = np.clip(np.asarray(actions[:, 1], dtype=np.float64), w_lo, w_hi)
+    return unicycle_steps(state, v, w, dt)

@@ -10,9 +10,10 @@ import torch
 from omegaconf import OmegaConf
 
 from baselines.value_rl.networks import MODELS, build_value_network
-from baselines.value_rl.state import (CrowdNavReward, discounted_returns, lookahead_rewards, observation_humans,
-                                      propagate_robot, rotate_joint_state, step_discount)
-from envs.crowd_env import crowdnav_unicycle_actions
+from baselines.value_rl.state import (discounted_returns, lookahead_rewards, observation_humans, rotate_joint_state,
+                                      step_discount)
+from envs.crowd_env import RewardConfig, crowdnav_unicycle_actions
+from envs.robot import step_commands
 from envs.scenarios import get_scene
 from envs.simulator import CrowdSim, SimConfig
 from envs.types import RobotLimits
@@ -42,7 +43,7 @@ def test_lookahead_kinematics_match_the_simulator():
     rng = np.random.default_rng(0)
     for _ in range(12):
         a = actions[rng.integers(0, actions.shape[0])]
-        predicted = propagate_robot(sim.robot, a[None, :], 0.25, RobotLimits())[0]
+        predicted = step_commands(sim.robot, a[None, :], 0.25, RobotLimits())[0]
         sim.step(float(a[0]), float(a[1]))
         np.testing.assert_allclose(predicted, sim.robot, atol=1e-9)
         if sim.done:
@@ -55,13 +56,13 @@ def test_lookahead_rewards_collision_goal_discomfort():
     humans = np.array([[0.9, 0.0, -1.0, 0.0], [0.0, 0.0, 0.0, 0.0]])  # walks into the robot's path
     mask = np.array([True, False])
     r, term = lookahead_rewards(robot, nxt, humans, np.array([0.25, 0.25]), mask, np.array([5.0, 0.0]), 0.25, 0.25,
-                                0.25, CrowdNavReward())
+                                0.25, RewardConfig())
     # action 0 meets the pedestrian (0.25 + 0.25 > 0.9 - 0.25 - 0.25 ... swept clearance < 0): collision
     assert r[0] == -0.25 and term[0]
     # standing still: clearance 0.9 - 0.25 - 0.5 = 0.15 < 0.2 -> discomfort (0.15 - 0.2) * 0.5 * 0.25
     assert r[1] == pytest.approx((0.15 - 0.2) * 0.5 * 0.25) and not term[1]
     r2, term2 = lookahead_rewards(robot, np.array([[4.9, 0.0, 0.0, 1.0, 0.0]]), humans, np.array([0.25, 0.25]),
-                                  np.array([False, False]), np.array([5.0, 0.0]), 0.25, 0.25, 0.25, CrowdNavReward())
+                                  np.array([False, False]), np.array([5.0, 0.0]), 0.25, 0.25, 0.25, RewardConfig())
     assert r2[0] == 1.0 and term2[0]
 
 

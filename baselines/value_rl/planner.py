@@ -26,9 +26,9 @@ import numpy as np
 import torch
 
 from baselines.value_rl.networks import MODELS, build_value_network
-from baselines.value_rl.state import (CrowdNavReward, lookahead_rewards, observation_humans, propagate_robot,
-                                      rotate_joint_state, step_discount)
-from envs.crowd_env import crowdnav_unicycle_actions
+from baselines.value_rl.state import lookahead_rewards, observation_humans, rotate_joint_state, step_discount
+from envs.crowd_env import RewardConfig, crowdnav_unicycle_actions
+from envs.robot import step_commands
 from envs.types import Observation, RobotLimits
 from planners.base import Planner, PlannerMetadata, SceneInfo
 from planners.checkpoints import file_fingerprint
@@ -60,7 +60,7 @@ class ValuePolicy:
 
     def __init__(self, network: torch.nn.Module, gamma: float = 0.9, v_pref: float = 1.0, slots: int = 10,
                  speed_samples: int = 5, rotation_samples: int = 16, max_rotation: float = math.pi / 4,
-                 dt: float = 0.25, reward: CrowdNavReward = CrowdNavReward()):
+                 dt: float = 0.25, reward: RewardConfig = RewardConfig()):
         self.network = network
         self.gamma = float(gamma)
         self.v_pref = float(v_pref)
@@ -96,7 +96,7 @@ class ValuePolicy:
         selfs, pairs, masks, rewards, terminals = [], [], [], [], []
         for obs, tol in zip(observations, goal_tolerances):
             humans, radii, mask = observation_humans(obs, self.slots)
-            nxt = propagate_robot(obs.robot, self.actions, self.dt, limits)
+            nxt = step_commands(obs.robot, self.actions, self.dt, limits)
             r, term = lookahead_rewards(obs.robot, nxt, humans, radii, mask, obs.goal, float(obs.robot_radius),
                                         float(tol), self.dt, self.reward)
             moved = humans.copy()

@@ -13,18 +13,17 @@ One-step lookahead (baselines-facts 2.3, with ``query_env = false``): each discr
 action is applied to the robot with the environment's own limits
 (:func:`envs.robot.enforce_limits`: speed, turn rate and both accelerations) and
 unicycle update; the pedestrians move at their observed velocity; the reward of the
-step is CrowdNav's (:class:`CrowdNavReward`) from the swept clearance
+step is CrowdNav's (:class:`envs.crowd_env.RewardConfig`) from the swept clearance
 (:func:`envs.geometry.swept_min_distance`) and the goal test, exactly as
 :class:`envs.simulator.CrowdSim` computes them.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
-from envs.types import Observation, RobotLimits
+from envs.crowd_env import RewardConfig
+from envs.types import Observation
 
 #: Layout of a pair vector: robot part then pedestrian part.
 SELF_DIM = 6
@@ -33,17 +32,6 @@ PAIR_DIM = 13
 DIST_INDEX = 11
 #: Where a planner that sees no pedestrian puts one virtual, standing pedestrian (m behind the robot).
 DUMMY_DISTANCE = 15.0
-
-
-@dataclass(frozen=True)
-class CrowdNavReward:
-    """CrowdNav's reward (baselines-facts 1.4): +1 at the goal, -0.25 on a collision, and
-    ``(d_min - 0.2) * 0.5 * dt`` while the swept clearance ``d_min`` is below 0.2 m."""
-
-    success: float = 1.0
-    collision: float = -0.25
-    discomfort_dist: float = 0.2
-    discomfort_scale: float = 0.5
 
 
 def step_discount(gamma: float, dt: float, v_pref: float) -> float:
@@ -122,26 +110,9 @@ def rotate_joint_state(robot: np.ndarray, goal: np.ndarray, humans: np.ndarray, 
     return self_state.astype(np.float32), pairs.astype(np.float32)
 
 
-def propagate_robot(robot: np.ndarray, actions: np.ndarray, dt: float, limits: RobotLimits) -> np.ndarray:
-    """Next robot states ``[A, 5]`` for commanded ``actions [A, 2]`` = (v, omega) from ``robot (5,)``:
-    the clipping of :func:`envs.robot.enforce_limits`, then :func:`envs.robot.unicycle_step`."""
-    x, y, theta, v0, w0 = (float(c) for c in robot)
-    dv, dw = limits.accel_max * dt, limits.alpha_max * dt
-    v_lo, v_hi = max(limits.v_min, v0 - dv), min(limits.v_max, v0 + dv)
-    if v_lo > v_hi:
-        v_lo = v_hi = min(max(v0, limits.v_min), limits.v_max)
-    w_lo, w_hi = max(-limits.omega_max, w0 - dw), min(limits.omega_max, w0 + dw)
-    if w_lo > w_hi:
-        w_lo = w_hi = min(max(w0, -limits.omega_max), limits.omega_max)
-    v = np.clip(np.asarray(actions[:, 0], dtype=np.float64), v_lo, v_hi)
-    w = np.clip(np.asarray(actions[:, 1], dtype=np.float64), w_lo, w_hi)
-    th = (theta + w * dt + np.pi) % (2 * np.pi) - np.pi
-    return np.stack([x + v * dt * np.cos(th), y + v * dt * np.sin(th), th, v, w], axis=1)
-
-
 def lookahead_rewards(robot: np.ndarray, next_robot: np.ndarray, humans: np.ndarray, human_radii: np.ndarray,
                       mask: np.ndarray, goal: np.ndarray, robot_radius: float, goal_tolerance: float, dt: float,
-                      reward: CrowdNavReward) -> tuple[np.ndarray, np.ndarray]:
+                      reward: RewardConfig) -> tuple[np.ndarray, np.ndarray]:
     """Reward ``[A]`` and terminal flag ``[A]`` of moving from ``robot (5,)`` to each ``next_robot [A, 5]``
     while the pedestrians ``humans [N, 4]`` (valid where ``mask``) walk at constant velocity for ``dt``.
 

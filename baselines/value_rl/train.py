@@ -41,25 +41,15 @@ from omegaconf import DictConfig, OmegaConf
 
 from baselines.value_rl.networks import MODELS, build_value_network
 from baselines.value_rl.planner import ValuePolicy
-from baselines.value_rl.state import CrowdNavReward, discounted_returns
-from envs.simulator import CrowdSim, SimConfig, StepResult
+from baselines.value_rl.state import discounted_returns
+from envs.crowd_env import RewardConfig
+from envs.simulator import CrowdSim, SimConfig
 from envs.types import Outcome
 
 POLICY_KEYS = ("gamma", "v_pref", "speed_samples", "rotation_samples", "max_rotation", "slots")
 #: Columns of ``log.csv`` (imitation rows fill the first group, validation rows the second).
 LOG_COLUMNS = ("stage", "epoch", "loss", "states", "demos", "episode", "val_sr", "val_cr", "val_ttg", "val_return",
                "seconds")
-
-
-def step_reward(result: StepResult, dt: float, reward: CrowdNavReward) -> float:
-    """CrowdNav's reward of one environment step (baselines-facts 1.4); a timeout earns 0."""
-    if result.outcome is Outcome.SUCCESS:
-        return reward.success
-    if result.outcome.is_collision:
-        return reward.collision
-    if result.min_separation < reward.discomfort_dist:
-        return (result.min_separation - reward.discomfort_dist) * reward.discomfort_scale * dt
-    return 0.0
 
 
 def training_scene(seed: int):
@@ -136,7 +126,7 @@ class Trainer:
         torch.set_num_threads(int(cfg.threads))
         self.rng = np.random.default_rng(int(cfg.seed))
         self.sim_config = SimConfig(dt=float(cfg.env.dt), time_limit=float(cfg.env.time_limit))
-        self.reward = CrowdNavReward()
+        self.reward = RewardConfig(timeout=None)  # the timeout step is scored like a running step
         self.net = build_value_network(str(cfg.model))
         pol = cfg.policy
         self.policy = ValuePolicy(self.net, gamma=float(pol.gamma), v_pref=float(pol.v_pref), slots=int(pol.slots),
@@ -183,7 +173,7 @@ class Trainer:
             a = int(self.policy.select([obs], self.sim_config.limits, [tol], epsilon, self.rng)[0])
             res = sim.step(*map(float, self.policy.actions[a]))
             observations.append(obs)
-            rewards.append(step_reward(res, self.sim_config.dt, self.reward))
+            rewards.append(self.reward(res, self.sim_config.dt))
             obs = sim.observation()
         return observations, rewards, sim.outcome, obs
 
@@ -224,7 +214,7 @@ class Trainer:
             while not sim.done:
                 res = sim.step(*planner.act(obs))
                 observations.append(obs)
-                rewards.append(step_reward(res, self.sim_config.dt, self.reward))
+                rewards.append(self.reward(res, self.sim_config.dt))
                 obs = sim.observation()
             if sim.outcome is Outcome.TIMEOUT:
                 continue
