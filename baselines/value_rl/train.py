@@ -39,6 +39,7 @@ import numpy as np
 import torch
 from omegaconf import DictConfig, OmegaConf
 
+from planners.apps import print_summary, run_app
 from baselines.value_rl.networks import MODELS, build_value_network
 from baselines.value_rl.planner import ValuePolicy
 from baselines.value_rl.state import discounted_returns
@@ -322,20 +323,13 @@ def train(cfg: DictConfig) -> dict:
     return Trainer(cfg).run()
 
 
-def _hydra_main():
-    import hydra
-
-    @hydra.main(version_base="1.3", config_path="../../conf", config_name="train_value")
-    def app(cfg: DictConfig):
-        best = train(cfg)
-        print("[train_value] best: " + ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
-                                                 for k, v in best.items()), file=sys.stderr)
-
-    return app
+def app(cfg: DictConfig) -> None:
+    """The Hydra task: train, then print the best validation row."""
+    print_summary("train_value", "best", train(cfg))
 
 
 def main():
-    _hydra_main()()
+    run_app(app, "train_value")
 
 
 if __name__ == "__main__":

@@ -38,6 +38,7 @@ import numpy as np
 import torch
 from omegaconf import DictConfig, OmegaConf
 
+from planners.apps import print_summary, run_app
 from planners.sogudiff.data.dataset import DemoDataset, EpochSampler, NormStats
 from planners.sogudiff.conditioning import ARMS_FOR_CFG_MODE
 from planners.sogudiff.model.diffusion import DiffusionConfig, alphas_cumprod, denoising_loss
@@ -370,20 +371,13 @@ def train(cfg: DictConfig) -> dict:
     return Trainer(cfg).run()
 
 
-def _hydra_main():
-    import hydra
-
-    @hydra.main(version_base="1.3", config_path="../../conf", config_name="train")
-    def app(cfg: DictConfig):
-        last = train(cfg)
-        print("[train] done: " + ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
-                                           for k, v in last.items()), file=sys.stderr)
-
-    return app
+def app(cfg: DictConfig) -> None:
+    """The Hydra task: train, then print the last logged row."""
+    print_summary("train", "done", train(cfg))
 
 
 def main():
-    _hydra_main()()
+    run_app(app, "train")
 
 
 if __name__ == "__main__":

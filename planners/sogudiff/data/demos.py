@@ -50,6 +50,7 @@ from typing import Sequence
 import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
+from planners.apps import run_app
 from planners.base import STYLE_AXES as AXES
 from planners.sogudiff.conditioning import ARMS, ego_conditioning
 
@@ -202,18 +203,13 @@ def generate_shard(cfg: DictConfig) -> Path:
     return path
 
 
-def _hydra_main():
-    import hydra
-
-    @hydra.main(version_base="1.3", config_path="../../conf", config_name="demos")
-    def app(cfg: DictConfig):
-        generate_shard(cfg)
-
-    return app
+def app(cfg: DictConfig) -> None:
+    """The Hydra task: one shard."""
+    generate_shard(cfg)
 
 
 def main():
-    _hydra_main()()
+    run_app(app, "demos")
 
 
 if __name__ == "__main__":
