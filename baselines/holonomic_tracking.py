@@ -43,6 +43,7 @@ import numpy as np
 
 from envs.robot import enforce_limits
 from envs.types import DEFAULT_RADIUS, Observation, RobotLimits
+from envs.validation import check_number
 from planners.base import Planner, SceneInfo
 
 #: Below this desired speed the heading target is undefined and the robot stops.
@@ -201,14 +202,10 @@ def robot_velocity(obs: Observation) -> np.ndarray:
 
 
 def check_nonnegative(name: str, value) -> float:
-    val = float(value)
-    if not math.isfinite(val) or val < 0:
-        raise ValueError(f"{name} must be a finite number >= 0, got {value!r}")
-    return val
+    """``value`` as a float if it is a finite number >= 0 (:func:`envs.validation.check_number`)."""
+    return float(check_number(value, name, strict=False))
 
 
 def check_positive(name: str, value) -> float:
-    val = float(value)
-    if not math.isfinite(val) or val <= 0:
-        raise ValueError(f"{name} must be a positive finite number, got {value!r}")
-    return val
+    """``value`` as a float if it is a finite number > 0 (:func:`envs.validation.check_number`)."""
+    return float(check_number(value, name))

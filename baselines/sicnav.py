@@ -75,6 +75,7 @@ from envs.geometry import swept_min_distance, wrap_angle
 from envs.orca import Obstacles, OrcaParams, orca_velocities, preferred_velocities
 from envs.simulator import SimConfig
 from envs.types import Observation, RobotLimits
+from envs.validation import check_number
 from planners.base import Planner, PlannerMetadata, SceneInfo
 
 HUMAN_MODELS = ("orca", "cv")
@@ -122,12 +123,7 @@ class SicnavConfig:
 
     def __post_init__(self):
         def num(key, lo=0.0, strict=False, integer=False):
-            val = getattr(self, key)
-            ok_type = isinstance(val, (int, np.integer)) if integer else isinstance(val, (int, float, np.number))
-            if isinstance(val, bool) or not ok_type or not math.isfinite(float(val)) \
-                    or (float(val) <= lo if strict else float(val) < lo):
-                kind = "an integer" if integer else "a finite number"
-                raise ValueError(f"SicnavConfig.{key} = {val!r}: must be {kind} {'>' if strict else '>='} {lo:g}")
+            check_number(getattr(self, key), f"SicnavConfig.{key}", lo=lo, strict=strict, integer=integer)
 
         if not isinstance(self.name, str) or not self.name:
             raise ValueError(f"SicnavConfig.name = {self.name!r}: must be a non-empty string")

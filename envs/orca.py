@@ -59,6 +59,7 @@ import numpy as np
 from numba import njit
 
 from envs.types import OccupancyMap
+from envs.validation import check_fields
 
 #: RVO2's epsilon for parallel lines and the "already covered" test.
 RVO_EPSILON = 1e-5
@@ -80,10 +81,7 @@ class OrcaParams:
     radius_margin: float = 0.01
 
     def __post_init__(self):
-        for name in ("neighbor_dist", "time_horizon", "time_horizon_obst"):
-            val = getattr(self, name)
-            if not (isinstance(val, (int, float)) and math.isfinite(val) and val > 0):
-                raise ValueError(f"OrcaParams.{name} must be a positive finite number, got {val!r}")
+        check_fields(self, ("neighbor_dist", "time_horizon", "time_horizon_obst"))
         if not (isinstance(self.radius_margin, (int, float)) and math.isfinite(self.radius_margin)
                 and self.radius_margin >= 0):
             raise ValueError(f"OrcaParams.radius_margin must be a finite number >= 0, got {self.radius_margin!r}")

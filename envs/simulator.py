@@ -33,6 +33,7 @@ from envs.geometry import segment_point_distance, swept_min_distance
 from envs.orca import Obstacles, OrcaParams, orca_velocities, preferred_velocities
 from envs.robot import enforce_limits, unicycle_step
 from envs.types import EpisodeLog, Observation, Outcome, RobotLimits, Scene
+from envs.validation import check_fields
 
 MAP_CROP_CELLS = 50
 MAP_CROP_RESOLUTION = 0.2
@@ -53,10 +54,7 @@ class SimConfig:
     orca: OrcaParams = field(default_factory=OrcaParams)
 
     def __post_init__(self):
-        for name in ("dt", "time_limit", "map_crop_resolution"):
-            val = getattr(self, name)
-            if not (isinstance(val, (int, float)) and math.isfinite(val) and val > 0):
-                raise ValueError(f"SimConfig.{name} must be a positive number, got {val!r}")
+        check_fields(self, ("dt", "time_limit", "map_crop_resolution"))
         if self.time_limit <= 1.0 + self.dt:
             raise ValueError(f"SimConfig.time_limit must exceed 1 s + dt, got {self.time_limit!r}")
         if self.goal_tolerance is not None and not self.goal_tolerance > 0:

@@ -21,6 +21,8 @@ from typing import Optional
 
 import numpy as np
 
+from envs.validation import check_number
+
 #: Robot and pedestrian radius of the paper's environment (sogudiff-facts 2.1).
 DEFAULT_RADIUS = 0.25
 
@@ -82,8 +84,7 @@ class OccupancyMap:
         grid = np.asarray(self.grid).astype(bool)
         if grid.ndim != 2 or grid.shape[0] == 0 or grid.shape[1] == 0:
             raise ValueError(f"OccupancyMap.grid must be a non-empty 2-d array, got shape {grid.shape}")
-        if not np.isfinite(self.resolution) or self.resolution <= 0:
-            raise ValueError(f"OccupancyMap.resolution must be positive and finite, got {self.resolution!r}")
+        check_number(self.resolution, "OccupancyMap.resolution")
         origin = tuple(float(o) for o in self.origin)
         if len(origin) != 2 or not all(np.isfinite(origin)):
             raise ValueError(f"OccupancyMap.origin must be two finite numbers, got {self.origin!r}")

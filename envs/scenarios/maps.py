@@ -30,6 +30,7 @@ import numpy as np
 
 from envs.scenarios.common import categorical
 from envs.types import OccupancyMap
+from envs.validation import check_number
 
 
 #: Ego crop of the training maps (facts 2.4).
@@ -414,8 +415,7 @@ def corridor_map(half_width: float, length: float = 20.0, wall_thickness: float 
     """
     for name, val in (("half_width", half_width), ("length", length), ("wall_thickness", wall_thickness),
                       ("resolution", resolution)):
-        if not np.isfinite(val) or val <= 0:
-            raise ValueError(f"corridor_map: {name} must be positive and finite, got {val!r}")
+        check_number(val, f"corridor_map: {name}")
     if wall_thickness >= 2 * half_width:
         raise ValueError(f"corridor_map: wall_thickness {wall_thickness} leaves no free width at half_width "
                          f"{half_width}")

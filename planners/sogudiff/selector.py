@@ -25,6 +25,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from envs.validation import check_fields
+
 __all__ = ["SelectorConfig", "candidate_terms", "select", "select_batch"]
 
 
@@ -44,10 +46,7 @@ class SelectorConfig:
     static_range: float = 5.0
 
     def __post_init__(self):
-        for name in ("safety_radius", "dt", "static_range"):
-            val = getattr(self, name)
-            if not np.isfinite(val) or val <= 0:
-                raise ValueError(f"SelectorConfig.{name} must be positive and finite, got {val!r}")
+        check_fields(self, ("safety_radius", "dt", "static_range"))
         for name in ("w_collision", "w_smooth", "w_effort", "w_goal", "effort_lateral", "goal_mean_weight"):
             val = getattr(self, name)
             if not np.isfinite(val) or val < 0:

@@ -65,6 +65,7 @@ from typing import Optional, Union
 import numpy as np
 
 from envs.types import RobotLimits
+from envs.validation import check_fields
 from planners.sogudiff.conditioning import HORIZON, PLAN_DT
 from planners.sogudiff.projection.casadi_ref import CASADI_OK, CasadiNLP
 from planners.sogudiff.projection.qp import NU, NX, gn_sqp, rollout_nodes
@@ -121,10 +122,7 @@ class ProjectionConfig:
                 raise ValueError(f"ProjectionConfig.{name} must be an integer >= {lo}, got {val!r}")
         positive = ("dt", "q_pos", "r_control", "q_terminal", "slack_l2", "v_max", "omega_max", "accel_max",
                     "alpha_max", "clearance", "max_penetration", "max_deviation", "sqp_tol", "qp_tol", "ipopt_tol")
-        for name in positive:
-            val = getattr(self, name)
-            if not isinstance(val, (int, float, np.floating)) or not np.isfinite(val) or val <= 0:
-                raise ValueError(f"ProjectionConfig.{name} must be a positive finite number, got {val!r}")
+        check_fields(self, positive)
         if not np.isfinite(self.slack_l1) or self.slack_l1 < 0:
             raise ValueError(f"ProjectionConfig.slack_l1 must be a finite number >= 0, got {self.slack_l1!r}")
         if not np.isfinite(self.v_min) or self.v_min >= self.v_max:
