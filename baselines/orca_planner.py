@@ -2,7 +2,7 @@
 
 Each step the robot is the one active agent of an ORCA problem (:mod:`envs.orca`,
 the RVO2 algorithm): CrowdNav's ORCA policy, where the robot's own RVO2 simulator
-holds the robot and every observed pedestrian (baselines-facts 1.2, 6):
+holds the robot and every observed pedestrian:
 
 * robot: position, current velocity ``v (cos theta, sin theta)``, radius =
   robot radius + ``safety_inflation`` (0.15 m, paper section V: "SFM and ORCA use a
@@ -17,7 +17,7 @@ holds the robot and every observed pedestrian (baselines-facts 1.2, 6):
 * static obstacles: ``SceneInfo.occupancy`` as RVO2 polygons
   (:meth:`envs.orca.Obstacles.from_occupancy`), built once per episode;
 * RVO2 parameters: those of the paper's pedestrians (neighbour distance 10, 10
-  neighbours, horizon 2 s, obstacle horizon 0.5 s; sogudiff-facts 2.3), since
+  neighbours, horizon 2 s, obstacle horizon 0.5 s), since
   CrowdNav uses one ORCA policy class for humans and robot.
 
 The safety inflation is added to the robot only (the task brief); CrowdNav's

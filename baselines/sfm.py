@@ -2,7 +2,7 @@
 
 Variant: the simplified circular social force of the CrowdNav descendants that the
 paper's code base vendors (DS-RNN / CrowdNav++ / HEIGHT / NaviSTAR
-``social_force.py``, baselines-facts section 7), which drives the robot through a
+``social_force.py``), which drives the robot through a
 velocity update per step:
 
     v_new = v + dt * [ K_I (v_desired - v)
@@ -17,7 +17,7 @@ velocity update per step:
 * ``k`` - the static map, one term per occupied rectangle of
   ``SceneInfo.occupancy.to_rectangles()`` at its closest point (distance ``d_k``,
   unit normal ``n_k``).  Defaults ``A_obst = 10``, ``B_obst = 0.2``: PySocialForce's
-  obstacle force factor and sigma (baselines-facts 7).  SICNav CrowdSimPlus's
+  obstacle force factor and sigma.  SICNav CrowdSimPlus's
   values for the same term (2.0, 0.025) form a force layer a few centimetres
   thick, which a 1 m/s robot crosses within one 0.25 s step: it drove into a wall
   in our tests.  The paper's random-crowd scenes have no map, so this term does

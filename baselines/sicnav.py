@@ -1,4 +1,4 @@
-"""SICNav: bilevel MPC with the pedestrians' ORCA responses as KKT constraints (baselines-facts 5).
+"""SICNav: bilevel MPC with the pedestrians' ORCA responses as KKT constraints.
 
 The planner solves, every 0.25 s step, the NLP of :mod:`baselines.sicnav_ocp`:
 a 4-step x 0.25 s unicycle MPC (cost: distance to the goal, terminal weight 100,
@@ -7,7 +7,7 @@ constraints to the nearest map segments) whose pedestrian predictions come from 
 of three models, chosen by the constructor:
 
 * ``human_model="orca", robot_in_lower_level=True`` (**default, the original
-  algorithm**, facts 5.1): every pedestrian's step-``k`` velocity is its ORCA choice
+  algorithm**): every pedestrian's step-``k`` velocity is its ORCA choice
   (envs.orca's half-plane geometry, symbolically) among the other pedestrians *and
   the robot*, as a QP whose KKT conditions are constraints of the MPC, so the plan
   "knows" how the pedestrians will react to it.  Our pedestrians ignore the robot
@@ -19,7 +19,7 @@ of three models, chosen by the constructor:
   themselves only (what our simulator does).  The prediction no longer depends on the
   plan, so it is computed with :func:`envs.orca.orca_velocities` directly (no KKT) and
   handed to the same MPC as fixed trajectories.
-* ``human_model="cv"``: constant-velocity pedestrians (the MPC-CVMM baseline, facts 5.1).
+* ``human_model="cv"``: constant-velocity pedestrians (the MPC-CVMM baseline).
 
 Pedestrian goals: ``privileged=True`` uses the true goals of :class:`SceneInfo`
 (SICNav-p), matched to the observed pedestrians (the observation lists them nearest
@@ -30,7 +30,7 @@ simulator's ORCA parameters (time horizon 2 s, neighbour distance 10 m, radius m
 (radius 0.35, horizon 2.5 s, max speed 1.2), so that with true goals it is the
 simulator's own pedestrian model.
 
-Deviations from facts 5.1, all for speed or for our simulator, each a config key:
+Deviations from the SICNav paper, all for speed or for our simulator, each a config key:
 
 * ``kkt_ped_lines="frozen"``: the half-planes *between* pedestrians come from the
   numeric ORCA response to the warm-start plan; the robot's half-plane in every
@@ -43,7 +43,7 @@ Deviations from facts 5.1, all for speed or for our simulator, each a config key
 * the velocity QP's slack weight ``orca_slack_weight = 1e4`` (so the QP's answer is
   within 1e-4 of linearProgram2's), the MPC's slack penalties ``1e4 s + 1e6 s^2``.
 
-Warm start (facts 5.1, "essential"): the robot driven as an ORCA agent toward its
+Warm start ("essential"): the robot driven as an ORCA agent toward its
 goal, converted to unicycle commands within the limits, rolled out with the
 pedestrian model; or the previous solution shifted by one step, whichever scores
 better on the MPC cost (a collision-free plan first).  The pedestrian KKT velocities
@@ -89,7 +89,7 @@ COMPLEMENTARITY = ("fb", "relaxed")
 
 @dataclass(frozen=True)
 class SicnavConfig:
-    """Constructor keywords of :class:`SicnavPlanner` (all validated; defaults = facts 5.1)."""
+    """Constructor keywords of :class:`SicnavPlanner` (all validated; defaults = the SICNav paper's)."""
 
     name: str = "sicnav"
     privileged: bool = True
@@ -103,7 +103,7 @@ class SicnavConfig:
     slack_weight_l1: float = 1e4
     slack_weight_l2: float = 1e6
     orca_slack_weight: float = 1e4
-    complementarity: str = "fb"  # "fb" (smoothed Fischer-Burmeister) or "relaxed" (facts 5.1's product form)
+    complementarity: str = "fb"  # "fb" (smoothed Fischer-Burmeister) or "relaxed" (the SICNav paper's product form)
     complementarity_relax: float = 1e-8
     collision_buffer: float = 0.03
     swept_collision: bool = True
@@ -402,7 +402,7 @@ class SicnavPlanner(Planner):
 
     # -- warm start ------------------------------------------------------------------------
     def _orca_robot_controls(self, robot, goal, peds, goals, radii) -> np.ndarray:
-        """The robot driven as an ORCA agent toward its goal for K steps (facts 5.1 warm start)."""
+        """The robot driven as an ORCA agent toward its goal for K steps (the SICNav paper's warm start)."""
         K = self.config.horizon
         lim, dt = self._limits, self._dt
         x, y, th, v, w = (float(a) for a in robot[:5])

@@ -1,8 +1,8 @@
-"""SICNav's bilevel MPC as one CasADi NLP (baselines-facts 5.1), built once, solved many times.
+"""SICNav's bilevel MPC as one CasADi NLP, built once, solved many times.
 
 Upper level: the robot's unicycle MPC over ``K`` steps of ``dt`` (default 4 x 0.25 s).
 The robot state is ``(x, y, theta)``, the inputs ``u_k = (v_k, omega_k)`` and the
-dynamics are the simulator's (:func:`envs.robot.unicycle_step`, facts 5.1 with the
+dynamics are the simulator's (:func:`envs.robot.unicycle_step`: the SICNav paper's unicycle with the
 turn applied first)::
 
     theta_{k+1} = theta_k + dt omega_k
@@ -10,19 +10,18 @@ turn applied first)::
 
 Input bounds and the per-step change limits ``|v_k - v_{k-1}| <= dv``,
 ``|omega_k - omega_{k-1}| <= domega`` (with ``v_{-1}, omega_{-1}`` the current ones)
-are hard linear constraints (always feasible).  Collision constraints are soft
-(facts 5.1): for every step ``k = 1..K`` and pedestrian ``i``
+are hard linear constraints (always feasible).  Collision constraints are soft:
+for every step ``k = 1..K`` and pedestrian ``i``
 ``d_ik^2 + s >= (r_r + r_i + buffer)^2``, where ``d_ik`` is the smallest distance
 over the step's straight-line motions of both (``swept_collision``, the simulator's
 collision test; otherwise the end-of-step distance ``|p_r^k - p_i^k|`` of the
 original), and for every static segment slot ``|p_r^k - seg|^2 + s >= (r_r + buffer)^2``
-(a capsule), each slack ``s >= 0`` penalised by ``w1 s + w2 s^2``.  Cost (facts 5.1,
-"point_stab")::
+(a capsule), each slack ``s >= 0`` penalised by ``w1 s + w2 s^2``.  Cost ("point_stab")::
 
     sum_{k=1}^{K-1} 0.5 q |p_r^k - g|^2 + 0.5 q_T |p_r^K - g|^2 + sum_k 0.5 r omega_k^2 + slack penalties
 
 Lower level (``human_model="kkt"``): pedestrian ``i``'s velocity at step ``k`` is the
-solution of its ORCA choice written as a small QP (facts 5.1)::
+solution of its ORCA choice written as a small QP::
 
     min_{v, xi}  |v - v_pref|^2 + w_xi xi^2
     s.t.  g_l = det(d_l, q_l - v) - xi <= 0   for every agent half-plane l (other pedestrians, robot)
@@ -41,7 +40,7 @@ by its KKT conditions: decision variables ``(v, xi, lambda_l, mu)`` with
   ``2 w_xi xi - sum_{agent l} lambda_l = 0``;
 * complementarity with relaxation ``rho``, either ``complementarity="fb"`` (default):
   the smoothed Fischer-Burmeister equation ``lambda - g - sqrt(lambda^2 + g^2 + 2 rho) = 0``,
-  which holds iff ``lambda > 0, -g > 0, lambda (-g) = rho`` (facts 5.1's "lambda g = rho"
+  which holds iff ``lambda > 0, -g > 0, lambda (-g) = rho`` (the SICNav paper's "lambda g = rho"
   with dual and primal feasibility, as one smooth equation; no bounds needed); or
   ``"relaxed"``: ``g <= 0``, ``lambda >= 0`` and ``-lambda g <= rho``.
 
@@ -108,7 +107,7 @@ def _det(a, b):
 
 def agent_orca_line_sym(rel_position, rel_velocity, own_velocity, combined_radius, time_horizon: float,
                         dt: float):
-    """CasADi version of :func:`envs.orca.agent_orca_line` (RVO2 ``Agent.cpp``, facts 6.2 step 3).
+    """CasADi version of :func:`envs.orca.agent_orca_line` (RVO2 ``Agent.cpp``, the agent-agent lines).
 
     Same inputs and definitions (``p = p_B - p_A``, ``v = v_A - v_B``, ``R``, ``tau``,
     ``dt``; ``tau`` and ``dt`` may be numbers or symbols); every branch (cut-off
@@ -194,7 +193,7 @@ class OcpSettings:
     omega_weight: float = 0.1
     slack_weight_l1: float = 1e4
     slack_weight_l2: float = 1e6
-    collision_buffer: float = 0.03  # facts 5.1: 0.02 buffer + 0.01
+    collision_buffer: float = 0.03  # the SICNav paper's 0.02 buffer + 0.01
     swept_collision: bool = True  # pedestrian discs on the swept motion of each step (the simulator's test)
     orca_time_horizon: float = 2.0
     orca_neighbor_dist: float = 10.0

@@ -1,4 +1,4 @@
-"""Episode metrics and their aggregation (DESIGN.md section 5; sogudiff-facts section 7).
+"""Episode metrics and their aggregation.
 
 Every metric is a pure function of an :class:`envs.types.EpisodeLog`.  A log has
 states at indices t = 0..T: ``robot_states[t] = (x, y, theta, v, omega)`` and the
@@ -13,12 +13,12 @@ recorded *before* the t-th action is applied, index T is the final state.
 * The robot velocity at t is ``v_t * (cos theta_t, sin theta_t)``; a pedestrian's
   velocity at t is ``ped_velocities[t]``.
 
-Hall's proxemic thresholds (from feet, facts 7): intimate 1.5 ft = 0.4572 m,
+Hall's proxemic thresholds (from feet): intimate 1.5 ft = 0.4572 m,
 personal 4 ft = 1.2192 m, social 12 ft = 3.6576 m.
 
 :func:`aggregate` turns one row of :func:`episode_metrics` per episode into
 per-group means with 95 % percentile bootstrap confidence intervals over scenes
-(facts 7.2, "scene-resampled percentile bootstrap, 10,000 resamples").
+("scene-resampled percentile bootstrap, 10,000 resamples").
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ import pandas as pd
 
 from envs.types import EpisodeLog, Outcome
 
-# --- constants (sogudiff-facts section 7) ------------------------------------------------
+# --- constants ------------------------------------------------
 HALL_INTIMATE = 0.4572  #: D_int = 1.5 ft [m]
 HALL_PERSONAL = 1.2192  #: D_per = 4 ft [m]
 HALL_SOCIAL = 3.6576  #: D_soc = 12 ft [m]
@@ -150,9 +150,9 @@ def _distances(robot_pos: np.ndarray, ped_pos: np.ndarray) -> np.ndarray:
     return np.linalg.norm(ped_pos - robot_pos[:, None, :], axis=2)
 
 
-# --- outcome and efficiency (facts 7.1) ----------------------------------------------------
+# --- outcome and efficiency ----------------------------------------------------
 def outcome_flags(log: EpisodeLog) -> dict:
-    """Outcome indicators (facts 7.1): SR/TR/CR count ReachGoal / Timeout / Collision episodes.
+    """Outcome indicators: SR/TR/CR count ReachGoal / Timeout / Collision episodes.
 
     ``collision`` is agent *or* map collision; both parts are also reported.  A log
     whose outcome is still ``running`` is not a finished episode: ValueError.
@@ -173,14 +173,14 @@ def outcome_flags(log: EpisodeLog) -> dict:
 
 
 def time_to_goal(log: EpisodeLog) -> float:
-    """TTG (facts 7.1): ``global_time = T * dt`` of a successful episode, NaN otherwise."""
+    """TTG: ``global_time = T * dt`` of a successful episode, NaN otherwise."""
     if not outcome_flags(log)["success"]:
         return float("nan")
     return float(log.num_steps * log.dt)
 
 
 def path_length(log: EpisodeLog) -> float:
-    """PL (facts 7.1): sum of the robot's displacements over all T + 1 states of a successful episode, else NaN."""
+    """PL: sum of the robot's displacements over all T + 1 states of a successful episode, else NaN."""
     if not outcome_flags(log)["success"]:
         return float("nan")
     return _path_length(log)
@@ -191,9 +191,9 @@ def _path_length(log: EpisodeLog) -> float:
     return float(np.sum(np.sqrt(step[:, 0] ** 2 + step[:, 1] ** 2)))
 
 
-# --- social metrics (facts 7.2) ------------------------------------------------------------
+# --- social metrics ------------------------------------------------------------
 def mean_min_distance(log: EpisodeLog) -> float:
-    """MeanD (facts 7.2, ``mean_min_clearance_m``): mean over t of min_j ||p_r,t - p_j,t||.
+    """MeanD (``mean_min_clearance_m``): mean over t of min_j ||p_r,t - p_j,t||.
 
     Centre-to-centre, no radius subtracted, pedestrians only.  NaN without
     pedestrians or pre-action states.
@@ -205,7 +205,7 @@ def mean_min_distance(log: EpisodeLog) -> float:
 
 
 def personal_space_intrusion(log: EpisodeLog) -> float:
-    """PSI (facts 7.2): fraction of steps with min_j ||p_r - p_j|| < D_per = 1.2192 m.
+    """PSI: fraction of steps with min_j ||p_r - p_j|| < D_per = 1.2192 m.
 
     0 without pedestrians; NaN without pre-action states.
     """
@@ -218,7 +218,7 @@ def personal_space_intrusion(log: EpisodeLog) -> float:
 
 
 def passing_side_bias(log: EpisodeLog) -> float:
-    """PSB (facts 7.2): mean passing side over the qualifying pedestrians, NaN if none.
+    """PSB: mean passing side over the qualifying pedestrians, NaN if none.
 
     For pedestrian j, t* = argmin_t d_j,t is its closest approach (first one on
     ties).  It qualifies if d* < D_soc = 3.6576 m, both speeds exceed 0.1 m/s and
@@ -253,7 +253,7 @@ def passing_side_bias(log: EpisodeLog) -> float:
 
 
 def time_to_contact(rel_pos: np.ndarray, rel_vel: np.ndarray, radius: float = HALL_INTIMATE) -> np.ndarray:
-    """Time until ||rel_pos + rel_vel * tau|| = radius under constant velocities, for closing pairs (facts 7.2).
+    """Time until ||rel_pos + rel_vel * tau|| = radius under constant velocities, for closing pairs.
 
     ``rel_pos = p_j - p_r``, ``rel_vel = v_j - v_r`` (arrays [..., 2]).  Closing
     means rel_vel . rel_pos < 0.  Returns the smallest non-negative root, 0 for a
@@ -275,7 +275,7 @@ def time_to_contact(rel_pos: np.ndarray, rel_vel: np.ndarray, radius: float = HA
 
 
 def ttc_infraction_rate(log: EpisodeLog) -> float:
-    """TCR (facts 7.2): fraction of steps where the minimum TTC over all closing pedestrians is < 1.5 s.
+    """TCR: fraction of steps where the minimum TTC over all closing pedestrians is < 1.5 s.
 
     TTC is the time to a separation of D_int = 0.4572 m under constant current
     velocities (:func:`time_to_contact`).  0 without pedestrians; NaN without
@@ -292,7 +292,7 @@ def ttc_infraction_rate(log: EpisodeLog) -> float:
 
 
 def path_cutoff_rate(log: EpisodeLog) -> float:
-    """PCR (facts 7.2): fraction of steps where the robot is inside some moving pedestrian's forward corridor.
+    """PCR: fraction of steps where the robot is inside some moving pedestrian's forward corridor.
 
     Pedestrian j (speed > 1e-3 m/s, direction u_j) has the robot in its corridor
     when s_par = (p_r - p_j) . u_j lies in [0, speed * 1.5 s] and the
@@ -317,7 +317,7 @@ def path_cutoff_rate(log: EpisodeLog) -> float:
 
 
 def group_pairs(ped_pos: np.ndarray, ped_vel: np.ndarray) -> np.ndarray:
-    """Pedestrian pairs (i < j) that form a group (facts 7.2), as an array (G, 2).
+    """Pedestrian pairs (i < j) that form a group, as an array (G, 2).
 
     A pair is "together" at a step when ||p_i - p_j|| < D_soc = 3.6576 m and
     ||v_i - v_j|| <= 0.67 m/s, and a group when together on more than 50 % of
@@ -335,7 +335,7 @@ def group_pairs(ped_pos: np.ndarray, ped_vel: np.ndarray) -> np.ndarray:
 
 
 def group_split_rate(log: EpisodeLog) -> float:
-    """GSR (facts 7.2): fraction of steps where the robot splits some group, NaN if there is no group.
+    """GSR: fraction of steps where the robot splits some group, NaN if there is no group.
 
     For a group pair (:func:`group_pairs`) the robot splits it at a step when its
     unclipped projection parameter u onto the segment p_i -> p_j lies in [0, 1]
@@ -360,7 +360,7 @@ def group_split_rate(log: EpisodeLog) -> float:
 
 # --- runtime ---------------------------------------------------------------------------------
 def planner_latency(log: EpisodeLog) -> tuple[float, float]:
-    """Median and 95th percentile of the per-step planner latency, in milliseconds (facts 8).
+    """Median and 95th percentile of the per-step planner latency, in milliseconds.
 
     Non-finite entries are ignored; (NaN, NaN) when none is left.  Every step of
     the episode counts: dropping warm-up calls (the original drops the first 10
@@ -451,7 +451,7 @@ def bootstrap_ratio_ci(sums: np.ndarray, counts: np.ndarray, n_boot: int, rng: n
 
 def aggregate(df: pd.DataFrame, by: Sequence[str], n_boot: int = 10000, seed: int = 0,
               scene_cols: Iterable[str] = ("suite", "index")) -> pd.DataFrame:
-    """Per-group means with 95 % scene-bootstrap CIs (facts 7).
+    """Per-group means with 95 % scene-bootstrap CIs.
 
     ``df`` holds one row per episode with the :data:`METRIC_COLUMNS` and the
     ``by`` columns (NaN keys form their own group).  An episode that ended in an

@@ -1,7 +1,7 @@
 """The six social metrics of one episode in one compiled pass (used by :func:`bench.metrics.episode_metrics`).
 
 :mod:`bench.metrics` holds the readable NumPy definitions (MeanD, PSI, PSB, TCR,
-PCR, GSR; sogudiff-facts section 7.2) and their known-answer tests; this kernel
+PCR, GSR) and their known-answer tests; this kernel
 computes the same quantities with the same constants, tie-breaking and NaN rules
 (which metric is NaN when there is no pre-action state, no pedestrian, no
 qualifying pass or no group) in a single loop over the log, because the

@@ -1,4 +1,4 @@
-"""Tables and figures from a results directory (DESIGN.md section 8: ``bench.report``).
+"""Tables and figures from a results directory.
 
 A results directory holds one or more job output directories, found
 recursively, each with ``episodes.parquet`` (one row per episode, written by the

@@ -1,4 +1,4 @@
-"""Gymnasium interface to the crowd simulator (DESIGN.md section 4).
+"""Gymnasium interface to the crowd simulator.
 
 ``CrowdNavEnv`` wraps :class:`envs.simulator.CrowdSim` with
 
@@ -187,7 +187,7 @@ class CrowdNavEnv(gym.Env):
 
 def crowdnav_unicycle_actions(v_pref: float = 1.0, speed_samples: int = 5, rotation_samples: int = 16,
                               max_rotation: float = math.pi / 4, dt: float = 0.25) -> np.ndarray:
-    """CrowdNav's discrete unicycle action set as ``[(v, omega)]`` (baselines-facts 1.3).
+    """CrowdNav's discrete unicycle action set as ``[(v, omega)]``.
 
     One stop action plus ``speed_samples x rotation_samples`` actions: speeds
     ``(exp((i+1)/5) - 1)/(e - 1) * v_pref`` and heading changes evenly spaced in

@@ -28,7 +28,7 @@ def swept_min_distance(robot_start, robot_end, ped_start, ped_end) -> np.ndarray
     position is ``r(s) = r0 + s * (r1 - r0)`` for s in [0, 1], with
     ``r0 = robot_start - ped_start`` and ``r1 = robot_end - ped_end``; the
     minimum of ``|r(s)|`` is the distance from the origin to that segment.  This is
-    CrowdNav's continuous collision test (baselines-facts 1.4) written with the
+    CrowdNav's continuous collision test written with the
     actual displacements of both agents.
 
     Arrays: robot_* (2,), ped_* (N, 2); returns (N,).

@@ -2,7 +2,7 @@
 
 This is a from-scratch implementation of ``Agent::computeNewVelocity`` of the RVO2
 library (van den Berg, Guy, Lin, Manocha, "Reciprocal n-body collision avoidance",
-2011) as summarised in baselines-facts section 6.2, compiled with numba.  For each
+2011), compiled with numba.  For each
 *active* agent ``a`` (position ``p_a``, velocity ``v_a``, radius ``r_a`` = physical
 radius + ``radius_margin``, maximum speed ``vmax_a``, preferred velocity ``v_pref_a``):
 
@@ -36,7 +36,7 @@ radius + ``radius_margin``, maximum speed ``vmax_a``, preferred velocity ``v_pre
 
 The new velocity is holonomic with no acceleration limit (RVO2 ``Agent::update``).
 
-**CrowdNav equivalence.** CrowdNav (and the paper's environment, sogudiff-facts 2.3)
+**CrowdNav equivalence.** CrowdNav (and the paper's environment)
 builds a fresh RVO2 simulator per pedestrian and step, in which the other
 pedestrians get preferred velocity 0.  An agent's new velocity depends only on its
 own preferred velocity and on the *current* positions and velocities of the
@@ -67,7 +67,7 @@ RVO_EPSILON = 1e-5
 
 @dataclass(frozen=True)
 class OrcaParams:
-    """RVO2 parameters of the paper's pedestrians (sogudiff-facts 2.3).
+    """RVO2 parameters of the paper's pedestrians.
 
     ``radius_margin`` is added to every physical radius inside :func:`orca_velocities`
     (CrowdNav adds ``r + 0.01`` for every agent, so the combined radius of a pair is
@@ -723,7 +723,7 @@ def _scalar_array(value, name: str, n: int) -> np.ndarray:
 
 
 def preferred_velocities(positions, goals, pref_speeds=None) -> np.ndarray:
-    """CrowdNav's preferred velocity ``(goal - pos) / max(|goal - pos|, 1)`` (sogudiff-facts 2.3).
+    """CrowdNav's preferred velocity ``(goal - pos) / max(|goal - pos|, 1)``.
 
     Unit length when the goal is farther than 1 m, the raw offset otherwise.  With
     ``pref_speeds [N]`` the result is additionally multiplied by each agent's speed

@@ -1,6 +1,6 @@
 """Unicycle robot kinematics with the paper's limits enforced on every command.
 
-The environment step is CrowdNav's unicycle update (sogudiff-facts 2.1): the
+The environment step is CrowdNav's unicycle update: the
 commanded turn rate ``omega`` gives the heading change ``r = omega * dt``, which is
 applied first; the robot then moves ``v * dt`` along the new heading.  Before that,
 the command is clipped to the limits of :class:`envs.types.RobotLimits`:

@@ -1,7 +1,6 @@
 """The shared crowd simulator: one robot among ORCA pedestrians, optionally with a static map.
 
-Semantics follow CrowdNav and the paper's environment (sogudiff-facts 2.1-2.3,
-DESIGN.md section 4):
+Semantics follow CrowdNav and the paper's environment:
 
 * time step 0.25 s; an episode is truncated with ``Outcome.TIMEOUT`` at the step
   whose start time is >= ``time_limit - 1`` (24 s), checked before the collision

@@ -1,6 +1,6 @@
 """Core value types shared by the simulator, the planners and the benchmark.
 
-Everything here is a plain dataclass over numpy arrays (DESIGN.md section 3):
+Everything here is a plain dataclass over numpy arrays:
 
 * :class:`OccupancyMap` - a static occupancy grid in the world frame.
 * :class:`Scene` - everything that determines an episode (robot start and goal,
@@ -23,7 +23,7 @@ import numpy as np
 
 from envs.validation import check_number
 
-#: Robot and pedestrian radius of the paper's environment (sogudiff-facts 2.1).
+#: Robot and pedestrian radius of the paper's environment.
 DEFAULT_RADIUS = 0.25
 
 
@@ -154,7 +154,7 @@ class OccupancyMap:
 
 @dataclass(frozen=True, eq=False)
 class Scene:
-    """Everything that determines one episode (DESIGN.md section 3).
+    """Everything that determines one episode.
 
     Pedestrian arrays have length N (N may be 0).  ``ped_group_ids`` is -1 for a
     pedestrian outside any group; members of one walking or standing group share
@@ -333,7 +333,7 @@ class Observation:
 
 @dataclass
 class EpisodeLog:
-    """A recorded episode (DESIGN.md section 3).
+    """A recorded episode.
 
     Index t = 0..T: ``robot_states[t]`` (x, y, theta, v, omega) and the pedestrian
     arrays are the state at time ``t * dt``; index t < T is the state recorded

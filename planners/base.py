@@ -1,4 +1,4 @@
-"""The planner interface every navigation method implements (DESIGN.md section 3).
+"""The planner interface every navigation method implements.
 
 A planner is any object with ``reset`` and ``act``; subclassing :class:`Planner`
 is optional but gives the default ``act_batch`` and metadata.  The benchmark

@@ -1,4 +1,4 @@
-"""Tests of the SoGuDiff sampling expert (planners/sogudiff/expert.py, facts 3.6)."""
+"""Tests of the SoGuDiff sampling expert (planners/sogudiff/expert.py)."""
 
 import dataclasses
 

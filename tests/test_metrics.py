@@ -1,4 +1,4 @@
-"""Known-answer tests for bench.metrics on hand-built episode logs (sogudiff-facts section 7)."""
+"""Known-answer tests for bench.metrics on hand-built episode logs."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Tests of the SoGuDiff feasibility projection (paper eq. 3, sogudiff-facts 6)."""
+"""Tests of the SoGuDiff feasibility projection (paper eq. 3)."""
 
 import math
 
@@ -131,7 +131,7 @@ def test_boxed_in_robot_is_rejected_and_stops(proj):
 
 
 def test_stricter_penetration_limit_only_changes_the_acceptance(proj):
-    """``max_penetration`` is the acceptance threshold (facts 6.4), not part of the OCP: a fast oncoming
+    """``max_penetration`` is the acceptance threshold, not part of the OCP: a fast oncoming
     pedestrian leaves a plan 0.05-0.1 m inside the clearance, passed at the paper's 0.1 m and rejected at
     0.05 m, with the same solution."""
     ref = line(0.8)

@@ -1,4 +1,4 @@
-"""Known-answer tests of the SoGuDiff candidate selector (sogudiff-facts 5.3)."""
+"""Known-answer tests of the SoGuDiff candidate selector."""
 
 import numpy as np
 import pytest

@@ -1,4 +1,4 @@
-"""Known-answer tests of the SoGuDiff expert objective (planners/sogudiff/cost.py, facts 3.1-3.5)."""
+"""Known-answer tests of the SoGuDiff expert objective (planners/sogudiff/cost.py)."""
 
 import math
 

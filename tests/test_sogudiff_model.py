@@ -56,13 +56,13 @@ def eps(model, x, t, cond, style, scene_keep, style_keep):
 
 
 # ---------------------------------------------------------------------------------------------- configs
-def test_shipped_configs_build_and_paper_size_matches_facts():
+def test_shipped_configs_build_and_paper_size_matches_the_paper():
     sizes = {}
     for name in ("default", "paper"):
         cfg = ModelConfig.from_dict(yaml.safe_load((CONF / f"{name}.yaml").read_text()))
         assert cfg.name == name and cfg.num_tokens == {"default": 32, "paper": 65}[name]
         sizes[name] = sum(p.numel() for p in SoGuDiffModel(cfg).parameters())
-    assert 15e6 < sizes["paper"] < 30e6  # facts 4.3: ~20 M trainable parameters
+    assert 15e6 < sizes["paper"] < 30e6  # the paper's network: ~20 M trainable parameters
     assert sizes["default"] < 1.5e6
 
 

@@ -202,7 +202,7 @@ def test_epoch_sampler_is_resumable():
 
 
 # ---------------------------------------------------------------------------------------------- dropout, schedule
-def test_structured_dropout_matches_the_facts():
+def test_structured_dropout_matches_the_paper():
     p = mask_probabilities("union", {"null": 0.1, "scene": 0.1, "axis": 0.05, "full": 0.6})
     np.testing.assert_allclose(p, [0.1, 0.1, 0.05, 0.05, 0.05, 0.05, 0.6])
     g = torch.Generator().manual_seed(0)

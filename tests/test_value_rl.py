@@ -1,4 +1,4 @@
-"""CADRL / LSTM-RL / SARL / RGL: rotated state, lookahead, networks, training and the planner (baselines-facts 2)."""
+"""CADRL / LSTM-RL / SARL / RGL: rotated state, lookahead, networks, training and the planner."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""CrowdNav's value-network baselines: CADRL, LSTM-RL, SARL and RGL (baselines-facts section 2).
+"""CrowdNav's value-network baselines: CADRL, LSTM-RL, SARL and RGL.
 
 * :mod:`.state` - the rotated (goal-aligned) joint state of section 2.1 and the
   one-step lookahead of section 2.3 (robot kinematics with the environment's limits,

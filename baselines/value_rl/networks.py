@@ -1,4 +1,4 @@
-"""The value networks of CADRL, LSTM-RL, SARL and RGL (baselines-facts 2.2).
+"""The value networks of CADRL, LSTM-RL, SARL and RGL.
 
 Every network maps a batch of rotated joint states (:mod:`.state`) to one value per
 state: ``forward(self_state [B, 6], pairs [B, N, 13], mask [B, N]) -> [B]``.  The mask

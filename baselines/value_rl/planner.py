@@ -1,4 +1,4 @@
-"""``ValueNetworkPlanner``: CADRL, LSTM-RL, SARL or RGL acting by one-step lookahead (baselines-facts 2.3).
+"""``ValueNetworkPlanner``: CADRL, LSTM-RL, SARL or RGL acting by one-step lookahead.
 
 Each step, for every action ``a`` of CrowdNav's discrete unicycle set (1 stop + 5 speeds x
 16 heading changes in [-pi/4, pi/4], :func:`envs.crowd_env.crowdnav_unicycle_actions`):

@@ -1,6 +1,6 @@
 """Rotated joint state and one-step lookahead of CrowdNav's value-based planners.
 
-Rotated joint state (baselines-facts 2.1).  For every (robot, pedestrian) pair a
+Rotated joint state.  For every (robot, pedestrian) pair a
 13-D vector in the frame whose x-axis points from the robot to its goal
 (rotation ``phi = atan2(g_y - p_y, g_x - p_x)``):
 
@@ -9,7 +9,7 @@ Rotated joint state (baselines-facts 2.1).  For every (robot, pedestrian) pair a
 * pedestrian part (7): relative position ``(p_x', p_y')``, velocity ``(v_x', v_y')``,
   radius ``r_h``, centre distance ``d_a`` and radius sum ``r + r_h``.
 
-One-step lookahead (baselines-facts 2.3, with ``query_env = false``): each discrete
+One-step lookahead (with ``query_env = false``): each discrete
 action is applied to the robot with the environment's own limits
 (:func:`envs.robot.enforce_limits`: speed, turn rate and both accelerations) and
 unicycle update; the pedestrians move at their observed velocity; the reward of the
@@ -35,12 +35,12 @@ DUMMY_DISTANCE = 15.0
 
 
 def step_discount(gamma: float, dt: float, v_pref: float) -> float:
-    """CrowdNav's time-normalised per-step discount ``gamma ** (dt * v_pref)`` (baselines-facts 1.4)."""
+    """CrowdNav's time-normalised per-step discount ``gamma ** (dt * v_pref)``."""
     return float(gamma) ** (float(dt) * float(v_pref))
 
 
 def discounted_returns(rewards: np.ndarray, discount: float) -> np.ndarray:
-    """``V_i = sum_{t >= i} discount^(t - i) r_t``: the imitation-learning value targets (baselines-facts 2.4)."""
+    """``V_i = sum_{t >= i} discount^(t - i) r_t``: the imitation-learning value targets."""
     rewards = np.asarray(rewards, dtype=np.float64)
     out = np.empty_like(rewards)
     acc = 0.0
@@ -80,7 +80,7 @@ def observation_humans(obs: Observation, slots: int) -> tuple[np.ndarray, np.nda
 
 def rotate_joint_state(robot: np.ndarray, goal: np.ndarray, humans: np.ndarray, human_radii: np.ndarray,
                        robot_radius: float, v_pref: float) -> tuple[np.ndarray, np.ndarray]:
-    """The rotated joint state of baselines-facts 2.1 for ``M`` states at once.
+    """The rotated joint state (CrowdNav's, see the module docstring) for ``M`` states at once.
 
     robot ``[M, 5]`` (x, y, theta, v, omega), goal ``[M, 2]`` or ``(2,)``, humans
     ``[M, N, 4]`` (x, y, vx, vy, world frame), human_radii ``[M, N]`` or ``[N]``.

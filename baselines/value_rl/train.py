@@ -1,4 +1,4 @@
-"""Train CADRL, LSTM-RL, SARL or RGL: imitation of the ORCA robot, then deep V-learning (baselines-facts 2.4).
+"""Train CADRL, LSTM-RL, SARL or RGL: imitation of the ORCA robot, then deep V-learning.
 
     python -m baselines.value_rl.train model=sarl            # conf/train_value.yaml (Adam, as shipped)
     python -m baselines.value_rl.train model=cadrl export_to=baselines/value_rl/checkpoints/cadrl.pt

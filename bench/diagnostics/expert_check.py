@@ -30,7 +30,7 @@ velocity):
   Deference (s_group = +1) lowers it, so its effect is negative.  Two more group rows are
   printed for information (not part of the verdict): the split rate (fraction of window
   steps with the robot's unclipped projection u in [0, 1] and d_seg < 1.22 m, the GSR test
-  of facts 7.2 open loop) and the minimum distance to a group segment over the window.
+  of bench.metrics, open loop) and the minimum distance to a group segment over the window.
 
 The effect of an axis is ``mean over scenes of metric(s_axis = +1) - metric(s_axis = -1)``
 (other axes 0).  The check passes when, for every axis, the default budget's effect

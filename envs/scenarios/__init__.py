@@ -1,6 +1,6 @@
 """Seeded scenario suites: each scene is a deterministic function of (suite, index).
 
-Suites (DESIGN.md section 4, sogudiff-facts 2.2-2.6, baselines-facts 1.1):
+Suites:
 
 ========================  =======  ======================================================
 name                      size     module

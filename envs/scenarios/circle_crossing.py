@@ -1,4 +1,4 @@
-"""``circle_crossing``: CrowdNav's standard test set with this benchmark's radii (baselines-facts 1.1).
+"""``circle_crossing``: CrowdNav's standard test set with this benchmark's radii.
 
 Scene ``k`` uses ``np.random.RandomState(1000 + k)`` (CrowdNav's test seeds).
 The robot starts at (0, -4) heading pi/2 at rest, goal (0, 4).  Five

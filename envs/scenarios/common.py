@@ -2,7 +2,7 @@
 
 :func:`pedestrians_from_states` turns constant-velocity pedestrian states
 ``[x, y, vx, vy]`` into the Scene's pedestrian arrays the way the paper's
-environment builds humans from a stored ("npz hard") scene (sogudiff-facts 2.3):
+environment builds humans from a stored ("npz hard") scene:
 preferred speed ``max(speed, 0.2)``; goal ``pos + vel * (time_limit + U(5, 10))``
 when the speed exceeds 0.05 m/s, otherwise the pedestrian's own position (it
 stands), in which case its velocity is set to exactly zero.
@@ -14,11 +14,11 @@ import numpy as np
 
 from envs.types import DEFAULT_RADIUS, Scene
 
-#: Episode time limit of the paper's environment (facts 2.1); used for the goal propagation.
+#: Episode time limit of the paper's environment; used for the goal propagation.
 TIME_LIMIT = 25.0
-#: Below this speed a stored pedestrian stands (facts 2.3).
+#: Below this speed a stored pedestrian stands.
 STANDING_SPEED = 0.05
-#: Floor of the preferred speed of a stored pedestrian (facts 2.3).
+#: Floor of the preferred speed of a stored pedestrian.
 MIN_PREF_SPEED = 0.2
 
 

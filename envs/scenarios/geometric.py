@@ -1,4 +1,4 @@
-"""``geometric`` (500) and ``geometric_100``: the paper's style test set (sogudiff-facts 2.6).
+"""``geometric`` (500) and ``geometric_100``: the paper's style test set.
 
 Common setup: the robot starts at (0, 0) heading +x with v0 = 0.6, w0 = 0; the
 goal is (6, 0).  Pedestrians are constant-velocity states ``[x, y, vx, vy]``

@@ -1,13 +1,13 @@
-"""Procedural indoor occupancy maps and grid utilities (sogudiff-facts 2.4, 2.5).
+"""Procedural indoor occupancy maps and grid utilities.
 
 The training maps are ego-centred crops of 50 x 50 cells of 0.2 m (10 m x 10 m,
 robot at the centre, origin ``(-5, -5)``) in the :class:`envs.types.OccupancyMap`
 convention: ``grid[row, col]``, row <-> y, col <-> x, cell centres at
 ``origin + (index + 0.5) * resolution``.  Every shape is rasterised by testing
 cell *centres*, so there is no half-cell ambiguity between the two conventions
-the original code mixed (facts 2.4).
+the original code mixed.
 
-Map types and their probabilities (facts 2.4): open 0.05, single_wall 0.15,
+Map types and their probabilities: open 0.05, single_wall 0.15,
 corridor 0.15, L_corner 0.12, dead_end 0.10, doorway 0.13, room 0.10,
 pillars 0.12, narrow_passage 0.08.  Walls are 0.3 m thick; corridor half-width
 U(1.0, 1.5) and length U(4, 6.5); door width U(1.5, 2.2); narrow-passage gap
@@ -18,7 +18,7 @@ values of the public procedural generator.
 Also here: the corridor map of the ``geometric`` suite and the reachability
 test (rasterised pedestrian discs, free space eroded by the robot radius,
 8-connected components from the robot cell to the goal cell) used as the
-training suite's final filter (facts 2.5).
+training suite's final filter.
 """
 
 from __future__ import annotations
@@ -33,7 +33,7 @@ from envs.types import OccupancyMap
 from envs.validation import check_number
 
 
-#: Ego crop of the training maps (facts 2.4).
+#: Ego crop of the training maps.
 CROP_CELLS = 50
 CROP_RESOLUTION = 0.2
 CROP_ORIGIN = (-5.0, -5.0)
@@ -43,7 +43,7 @@ WALL_THICKNESS = 0.3
 START_CLEARANCE = 0.6
 MAX_MAP_RETRIES = 8
 
-#: Procedural map types and probabilities (facts 2.4), in draw order.
+#: Procedural map types and probabilities, in draw order.
 MAP_TYPE_PROBS: dict[str, float] = {
     "open": 0.05,
     "single_wall": 0.15,
@@ -348,10 +348,10 @@ def point_cell_occupied(grid: np.ndarray, point, resolution: float = CROP_RESOLU
 
 def goal_reachable(occupied: np.ndarray, goal, robot_radius: float = 0.25,
                    start=(0.0, 0.0), resolution: float = CROP_RESOLUTION, origin=CROP_ORIGIN) -> bool:
-    """Reachability in configuration space (facts 2.5, final filter).
+    """Reachability in configuration space (final filter).
 
     Occupied cells are dilated by the robot radius plus half a cell (the
-    environment's map-collision distance, facts 2.1), i.e. the free space is
+    environment's map-collision distance), i.e. the free space is
     eroded; then the 8-connected free component of the robot's cell must contain
     the goal's cell.  A goal outside the grid counts as reachable when that
     component touches the grid border (everything outside the crop is free).
@@ -405,7 +405,7 @@ def sample_procedural_map(goal, rng: np.random.Generator, max_retries: int = MAX
 # --------------------------------------------------------------------------------------
 def corridor_map(half_width: float, length: float = 20.0, wall_thickness: float = WALL_THICKNESS,
                  resolution: float = 0.1, margin: float = 0.2) -> OccupancyMap:
-    """A straight corridor along +x centred on the origin (facts 2.6, category COR).
+    """A straight corridor along +x centred on the origin (category COR).
 
     Wall centre lines at ``y = +-half_width`` from ``x = -length/2`` to
     ``+length/2``, ``wall_thickness`` thick.  The grid covers exactly the corridor

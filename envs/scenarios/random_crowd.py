@@ -1,4 +1,4 @@
-"""``random_crowd``: the paper's 500-scene comparison set (sogudiff-facts 2.2).
+"""``random_crowd``: the paper's 500-scene comparison set.
 
 Scene ``k`` reproduces the paper environment's "evaluation" episode with seed
 ``1010 + k`` (``np.random.RandomState``; the paper's seeds 1010 ... 1509) and

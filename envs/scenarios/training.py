@@ -1,4 +1,4 @@
-"""``training``: the demonstration / RL training distribution (sogudiff-facts 2.4, 2.5).
+"""``training``: the demonstration / RL training distribution.
 
 An unbounded, index-addressed stream: scene ``k`` is a pure function of ``k``
 (seed ``2_000_000 + k``).  The robot starts at the origin heading +x; the map,
@@ -34,7 +34,7 @@ Draw order of one attempt (``np.random.default_rng([seed, attempt])``):
    times, then slowed to 0.3 x, then frozen), the closest 10 kept, and the
    final reachability filter.
 
-Encounter geometry (facts 2.5): oncoming at ``(1 + v) t_meet`` with lateral
+Encounter geometry: oncoming at ``(1 + v) t_meet`` with lateral
 ``N(0, 0.45)`` and 8 deg aim jitter; overtake speed U(0.15, 0.55) at gap
 ``(1 - v) t_catch``; timed crossings that reach the robot's path when the robot
 does (``t_meet`` in [0.35, 1.6] s); walking groups of 2-4 abreast, spacing
@@ -59,7 +59,7 @@ Scene tags: ``category`` is the threat type as the paper's generator labels it
 scene, ``medium``, ``static_field`` for a frozen medium scene, ``easy``,
 ``at_goal``); ``meta`` holds ``tier``, ``map_type`` (``none`` without a map),
 ``threat``, ``static_field``, ``attempt``, ``fallback``.  Pedestrian goals and
-preferred speeds follow the stored-scene rule of facts 2.3.
+preferred speeds follow the rule of the stored scenes (:mod:`envs.scenarios.common`).
 
 The paper's post-filter keeps >= 40 % of map scenes "non-trivial" (the straight
 line to the goal crosses a wall) once 500 scenes exist.  It needs the scenes
@@ -122,7 +122,7 @@ MAP_PRESENCE = 0.85
 MAP_PRESENCE_AT_GOAL = 0.4
 STATIC_FIELD_PROB = 0.10
 BEHIND_GOAL_PROB = 0.10
-#: Non-trivial-goal share the paper's post-filter enforces among map scenes (facts 2.5) ...
+#: Non-trivial-goal share the paper's post-filter enforces among map scenes ...
 NON_TRIVIAL_TARGET = 0.40
 #: ... emulated without cross-scene state: a map scene (not at_goal) whose straight line to the goal is free is
 #: kept with this probability.  Calibrated on this generator (raw share of blocked lines of sight ~0.14):
@@ -130,7 +130,7 @@ NON_TRIVIAL_TARGET = 0.40
 TRIVIAL_MAP_KEEP_PROB = 0.20
 LINE_OF_SIGHT_SAMPLES = 40
 
-#: Hard-tier threat types (facts 2.5).
+#: Hard-tier threat types.
 THREAT_PROBS = {"oncoming": 0.14, "overtake": 0.10, "frontal": 0.10, "side": 0.13, "rear": 0.04, "mixed": 0.10,
                 "pincer": 0.06, "group": 0.13, "standing_group": 0.08, "near_goal": 0.12}
 #: Map-aware threat tables of the public procedural-map generator (other map types use THREAT_PROBS).
@@ -288,7 +288,7 @@ class Placement:
 
 
 # --------------------------------------------------------------------------------------
-# encounters (facts 2.5)
+# encounters
 # --------------------------------------------------------------------------------------
 def _oncoming(pl: Placement):
     if pl.length < 1.5:
@@ -381,7 +381,7 @@ def _near_goal(pl: Placement):
 
 
 def _walking_group(pl: Placement, sizes: tuple[int, int]) -> list:
-    """2-4 people abreast across a shared velocity, members N(0, 0.04) apart in velocity (facts 2.5)."""
+    """2-4 people abreast across a shared velocity, members N(0, 0.04) apart in velocity."""
     if pl.length < 1.2:
         return []
     rng, d, p = pl.rng, pl.d, pl.perp
@@ -426,7 +426,7 @@ def _walking_group(pl: Placement, sizes: tuple[int, int]) -> list:
 
 
 def _standing_group(pl: Placement) -> list:
-    """2-3 static people U(0.7, 1.5) apart near the path, 70 % of the time across it (facts 2.5)."""
+    """2-3 static people U(0.7, 1.5) apart near the path, 70 % of the time across it."""
     if pl.length < 1.2:
         return []
     rng, d, p = pl.rng, pl.d, pl.perp
@@ -456,7 +456,7 @@ def _standing_group(pl: Placement) -> list:
 
 
 def _filler_count(rng: np.random.Generator) -> int:
-    """0-3 (30 %), 3-7 (50 %) or 7-10 (20 %) pedestrians in total (facts 2.5)."""
+    """0-3 (30 %), 3-7 (50 %) or 7-10 (20 %) pedestrians in total."""
     r = rng.random()
     if r < 0.30:
         return int(rng.integers(0, 4))

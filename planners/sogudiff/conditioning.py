@@ -61,7 +61,7 @@ def validate_cond(cond: dict, batch: Optional[int] = None) -> int:
 
 
 def ego_conditioning(scene):
-    """Robot-centric conditioning of a scene at t = 0 (sogudiff-facts 3.7, 9.1).
+    """Robot-centric conditioning of a scene at t = 0.
 
     Returns (start [2], goal [2], obstacles [10,4], mask [10], map [50,50] uint8, has_map)
     from the simulator's own observation, so training and deployment share one convention.

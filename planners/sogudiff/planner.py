@@ -1,6 +1,6 @@
 """SoGuDiffPlanner: guided diffusion sampling -> candidate selection -> feasibility projection.
 
-One control step (paper Sec. IV-B/IV-C, sogudiff-facts 5-6), per episode:
+One control step (paper Sec. IV-B/IV-C), per episode:
 
 1. robot-centric conditioning from the observation (start token = the carried-over
    (v0, omega0), ego-frame goal, the 10 nearest pedestrians with a mask, the local
@@ -8,7 +8,7 @@ One control step (paper Sec. IV-B/IV-C, sogudiff-facts 5-6), per episode:
 2. ``num_samples`` candidates from the guided DDIM sampler
    (:class:`planners.sogudiff.runtime.sampler.GuidedSampler`; per-axis CFG of eq. (2) or
    joint CFG, all conditioning variants in one batched forward per denoising step);
-3. the selector of facts 5.3 (:func:`planners.sogudiff.selector.select`);
+3. the selector (:func:`planners.sogudiff.selector.select`);
 4. the feasibility projection of eq. (3)
    (:class:`planners.sogudiff.projection.ocp.FeasibilityProjection`); if it is
    rejected, or anything upstream fails (NaN in the model output, empty candidate

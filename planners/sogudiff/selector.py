@@ -1,4 +1,4 @@
-"""SoGuDiff candidate selector (paper Sec. IV-B, last paragraph; sogudiff-facts 5.3).
+"""SoGuDiff candidate selector (paper Sec. IV-B, last paragraph).
 
 The deployed selector does not use the social cost: each de-normalised candidate
 tau (ego frame, metres, ``[T, 2]`` with T = 32 waypoints at 0.05 s) gets the reward
@@ -32,7 +32,7 @@ __all__ = ["SelectorConfig", "candidate_terms", "select", "select_batch"]
 
 @dataclass(frozen=True)
 class SelectorConfig:
-    """Constants of the candidate reward (facts 5.3)."""
+    """Constants of the candidate reward."""
 
     safety_radius: float = 0.65  # safety_radius 0.5 x 1.3
     dt: float = 0.05

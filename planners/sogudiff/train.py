@@ -1,4 +1,4 @@
-"""Training of the SoGuDiff noise network (paper Sec. IV-A; sogudiff-facts 4.4-4.6).  A Hydra app::
+"""Training of the SoGuDiff noise network (paper Sec. IV-A).  A Hydra app::
 
     python -m planners.sogudiff.train data_dir=data/demos/single_axis steps=200000
     python -m planners.sogudiff.train data_dir=... sogudiff_model=paper device=cuda batch_size=128
@@ -52,7 +52,7 @@ MASK_NAMES = tuple(m.name for m in MASKS)
 
 
 def mask_probabilities(cfg_mode: str, dropout: dict) -> np.ndarray:
-    """Probabilities over :data:`MASKS` for a training mode (sogudiff-facts 4.5)."""
+    """Probabilities over :data:`MASKS` for a training mode."""
     if cfg_mode == "union":
         p = [dropout["null"], dropout["scene"]] + [dropout["axis"]] * 4 + [dropout["full"]]
     elif cfg_mode == "joint":

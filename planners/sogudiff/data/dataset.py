@@ -1,4 +1,4 @@
-"""Demonstration data set loader and normalisation statistics (sogudiff-facts 3.7, 4.1).
+"""Demonstration data set loader and normalisation statistics.
 
 A data set is one directory, or a list of them (e.g. the ``training`` demonstrations plus the
 pass-axis supplement from ``training_encounters``).  A directory holds ``manifest.json``
@@ -26,7 +26,7 @@ field               shape, dtype       meaning
 ``mode``            [K] int8           index of the mode among the scene x style's modes
 ==================  =================  ==========================================================
 
-Normalisation (facts 4.1): per-channel z-score (mean and std over all waypoints, std + 1e-8) for
+Normalisation: per-channel z-score (mean and std over all waypoints, std + 1e-8) for
 the trajectory, start, goal and the pedestrian rows (real rows only; padded rows stay 0 and are
 masked).  Style values and the map are not normalised.  The statistics travel in the checkpoint.
 """
@@ -55,7 +55,7 @@ STD_EPS = 1e-8
 
 @dataclass
 class NormStats:
-    """Per-channel z-score statistics (facts 4.1)."""
+    """Per-channel z-score statistics."""
 
     traj_mean: np.ndarray
     traj_std: np.ndarray

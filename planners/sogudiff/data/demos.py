@@ -11,7 +11,7 @@ locally (joblib) or on a cluster (submitit)::
     python -m planners.sogudiff.data.demos -m shard='range(0,12)' source=crossing_encounters axes=[yield] \
         out_dir=data/demos/yield_encounters hydra/launcher=joblib                     # the yield-axis supplement
 
-Per scene (paper Sec. IV-D, sogudiff-facts 3.6): the neutral style plus
+Per scene (paper Sec. IV-D): the neutral style plus
 ``styles_per_scene - 1`` further styles.  Arm ``single_axis``: one axis drawn
 uniformly from ``axes`` (default all four), its value U(-1, 1), the others 0 (the
 released model's labels).  Scenes come from the ``training`` stream, or from

@@ -1,8 +1,8 @@
 """The SoGuDiff expert objective: Hall ladder, social terms, goal term, hard constraints.
 
 Paper Sec. IV-D and Table V (social cost terms and the style axis governing each);
-exact constants and formulas from sogudiff-facts section 3 (3.1 constants, 3.2 Hall
-ladder, 3.3 geometry, 3.4 the six social terms, 3.5 total objective).
+the paper's constants and formulas (constants, the Hall ladder, the geometry, the six
+social terms, the total objective).
 
 Frames and conventions
 ----------------------
@@ -14,7 +14,7 @@ origin heading +x, ``x0 = (0, 0, 0, v0, w0)``.
   included.  H = 32, dt = 0.05 s.
 * ``peds [M, 4]`` are the pedestrians ``(x, y, vx, vy)`` at t = 0 (M may be 0);
   pedestrian j is at ``p_j + v_j * k * dt`` at step k (constant velocity).
-  Padded slots are simply left out: the facts' "padding gets d = 1e6" makes a
+  Padded slots are simply left out: the paper's "padding gets d = 1e6" makes a
   padded slot contribute exactly zero to every term, which is the same as
   dropping it.
 * ``occupancy [50, 50]`` (optional) is an ego-frame crop with 0.2 m cells, robot
@@ -31,7 +31,7 @@ origin heading +x, ``x0 = (0, 0, 0, v0, w0)``.
 The social window is the H = 32 plan steps followed by a K_TAIL = 23-step
 constant-velocity coasting tail (55 steps, 2.75 s, about T_LOOK = D_soc / 1.34).
 
-Total objective (facts 3.5)::
+Total objective::
 
     J = J_goal + 4 * (g_prox + g_rear + g_side + g_ttc + g_cut + g_group) + 0.05 * g_smooth
 
@@ -104,7 +104,7 @@ SOCIAL_TERMS = ("prox", "rear", "side", "ttc", "cut", "group")
 # 3.2 Hall ladder
 # --------------------------------------------------------------------------------------
 def hall_distance(s):
-    """Hall ladder D(s) (facts 3.2): ``1.22 * 2.44**s`` for s <= 0, ``1.22 * 3.0**s`` for s > 0.
+    """Hall ladder D(s): ``1.22 * 2.44**s`` for s <= 0, ``1.22 * 3.0**s`` for s > 0.
 
     Log-linear interpolation between Hall's intimate (R_c = 0.5 m at s = -1),
     personal (1.22 m at s = 0) and social (3.66 m at s = +1) distances; s is
@@ -116,14 +116,14 @@ def hall_distance(s):
 
 
 def anticipation_time(s):
-    """Anticipation horizon tau_a(s) = D(s) / 1.34 s (facts 3.2), used by g_ttc and g_cut."""
+    """Anticipation horizon tau_a(s) = D(s) / 1.34 s, used by g_ttc and g_cut."""
     d = hall_distance(s)
     return d / V_WALK
 
 
 @dataclass(frozen=True)
 class StyleScales:
-    """The single interpretable scale each style axis moves (facts 3.2).
+    """The single interpretable scale each style axis moves.
 
     d_prox: zone radius around each person (g_prox, g_rear); tau_a: anticipation
     time (g_ttc, g_cut); s_pass: signed passing weight (g_side); d_group: group
@@ -211,7 +211,7 @@ def _rollout_kernel(x0, controls, dt, out):
 
 
 def rollout(x0, controls, dt: float = DT) -> np.ndarray:
-    """The expert's midpoint unicycle model (facts 3.6), vectorised over candidates.
+    """The expert's midpoint unicycle model, vectorised over candidates.
 
     ``controls [B, H, 2]`` are (a, alpha), clipped to |a| <= 1.5, |alpha| <= pi.
     Per step: ``v' = clip(v + a dt, 0, 1)``, ``w' = clip(w + alpha dt, -pi, pi)``;
@@ -238,7 +238,7 @@ def rollout(x0, controls, dt: float = DT) -> np.ndarray:
 def social_window(states: np.ndarray, k_tail: int, dt: float):
     """Robot positions and velocities over the social window: plan steps then the coasting tail.
 
-    Tail (facts 3.3): the robot keeps its terminal heading and speed and moves in a
+    Tail: the robot keeps its terminal heading and speed and moves in a
     straight line.  Returns px, py, vx, vy of shape [B, H + k_tail] and the step
     times [H + k_tail].
     """
@@ -287,7 +287,7 @@ def side_severity(sigma, d, gate_dir, s_pass):
 
 
 def time_to_contact(rx, ry, vrx, vry):
-    """Time to contact at R_c (facts 3.3) for relative position rel and velocity v_rel.
+    """Time to contact at R_c for relative position rel and velocity v_rel.
 
     A = |v_rel|^2, B = 2 rel . v_rel, C = |rel|^2 - R_c^2, disc = B^2 - 4AC;
     tau = 0 if C <= 0; else (-B - sqrt(disc)) / (2A) if A > 1e-8, B < 0 and
@@ -340,7 +340,7 @@ def group_severity(u, d_seg, d_group):
 
 
 def group_pairs(peds: np.ndarray, d_group: float = D_SOC) -> np.ndarray:
-    """Pairs (i < j) forming a group (facts 3.3/3.4): at t = 0, sep0 < min(3.66, D_grp) and |v_i - v_j| <= 0.67.
+    """Pairs (i < j) forming a group: at t = 0, sep0 < min(3.66, D_grp) and |v_i - v_j| <= 0.67.
 
     Returns an int array [P, 2].
     """
@@ -601,7 +601,7 @@ def _social_fast(states, peds, sc: StyleScales, k_tail: int, dt: float):
 
 
 def social_terms(states, peds, style, *, k_tail: int = K_TAIL, dt: float = DT, backend: str = "numba") -> dict:
-    """The six social terms of Table V (facts 3.4), each a [B] array in [0, 1].
+    """The six social terms of Table V, each a [B] array in [0, 1].
 
     Every term is a mean over the social window (H plan steps + ``k_tail``
     coasting steps) of a max over pedestrians (or pairs) of a severity in [0, 1];
@@ -672,7 +672,7 @@ def _smoothness_kernel(states, v0, w0, dt, out):
 
 
 def smoothness(states, x0, dt: float = DT) -> np.ndarray:
-    """g_smooth (facts 3.4), plan steps only, from the rollout states.
+    """g_smooth, plan steps only, from the rollout states.
 
     With x0 prepended, a_t = (v_t - v_{t-1}) / dt and alpha_t = (w_t - w_{t-1}) / dt;
     jerk = (a_t - a_{t-1}) / dt and angular jerk likewise (H - 1 values each).
@@ -688,7 +688,7 @@ def smoothness(states, x0, dt: float = DT) -> np.ndarray:
 
 
 # --------------------------------------------------------------------------------------
-# map geometry and the goal field (facts 2.4, 3.5)
+# map geometry and the goal field
 # --------------------------------------------------------------------------------------
 def cell_centres(n: int = MAP_CELLS, res: float = MAP_RES) -> tuple[np.ndarray, np.ndarray]:
     """Ego-frame centres of the crop cells: X[row, col] = (col - n/2 + 0.5) res, Y[row, col] = (row - n/2 + 0.5) res."""
@@ -773,7 +773,7 @@ class EgoMap:
     ``clearance[row, col]`` is the Euclidean distance transform of the free cells
     times the resolution: the distance from a cell centre to the nearest occupied
     cell centre (0 on occupied cells, +inf when nothing is occupied).
-    ``blocked = clearance < 0.25`` (facts 3.5).
+    ``blocked = clearance < 0.25``.
     """
 
     def __init__(self, occupancy, res: float = MAP_RES):
@@ -827,7 +827,7 @@ class EgoMap:
 
 
 class GoalField:
-    """Distance-to-goal field delta(p) for J_goal (facts 3.5).
+    """Distance-to-goal field delta(p) for J_goal.
 
     Without a map: Euclidean distance to the goal.  With a map (ego crop):
 
@@ -910,7 +910,7 @@ class GoalField:
 
 
 def goal_cost(states, field: GoalField, x0=(0.0, 0.0, 0.0, 0.0, 0.0)) -> np.ndarray:
-    """J_goal = 1 - sum_{t=1..H} (delta_0 - delta_t) / 26.4 (facts 3.5).
+    """J_goal = 1 - sum_{t=1..H} (delta_0 - delta_t) / 26.4.
 
     0 for an ideal run at maximum speed from the first step, 1 for a stall; +inf
     where delta is not finite (unreachable).  ``delta_0`` is taken at x0.
@@ -925,7 +925,7 @@ def goal_cost(states, field: GoalField, x0=(0.0, 0.0, 0.0, 0.0, 0.0)) -> np.ndar
 
 
 def hard_feasible(states, peds, occupancy=None, dt: float = DT) -> np.ndarray:
-    """Hard constraints (facts 3.5): d >= 0.5 m to every pedestrian at plan steps 1..H and map clearance >= 0.25 m.
+    """Hard constraints: d >= 0.5 m to every pedestrian at plan steps 1..H and map clearance >= 0.25 m.
 
     ``occupancy`` is None, a [50, 50] crop, an :class:`EgoMap` or a :class:`GoalField`.
     (The third constraint, a finite geodesic distance, is applied in :func:`evaluate`.)
@@ -949,7 +949,7 @@ class CostBreakdown:
 
 def evaluate(states, peds, style, field: GoalField, x0=(0.0, 0.0, 0.0, 0.0, 0.0), *, dt: float = DT,
              k_tail: int = K_TAIL, check_map: bool = True) -> CostBreakdown:
-    """The total expert objective with its terms (facts 3.5).
+    """The total expert objective with its terms.
 
     ``J = J_goal + 4 * (g_prox + g_rear + g_side + g_ttc + g_cut + g_group) + 0.05 * g_smooth``;
     J = +inf where d < 0.5 m to a pedestrian at a plan step, the map clearance

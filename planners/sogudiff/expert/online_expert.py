@@ -7,7 +7,7 @@ executes the first 0.25 s of the best mode.  As in the paper's ablation ("run
 online as a policy, with an ensuing projection layer"), the best mode is by
 default passed through the same feasibility projection as SoGuDiff
 (:mod:`planners.sogudiff.projection.ocp`, 0.65 m clearance) and the command is the
-projected state at t = 0.25 s (sogudiff-facts 6.5), or a controlled stop when the
+projected state at t = 0.25 s, or a controlled stop when the
 projection is rejected; with ``use_projection=false`` the command is the
 expert's own planned (v, omega) at t = 0.25 s, clipped to the robot's limits.
 The style is a constructor argument and can be changed during an episode with

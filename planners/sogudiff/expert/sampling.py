@@ -3,8 +3,8 @@
 Paper Sec. IV-D ("a planner that samples a large set of candidate trajectories and
 selects, for each scene and style vector, those minimizing a weighted multi-term
 social and goal cost ... retaining several distinct low-cost candidates");
-algorithm and numbers from sogudiff-facts 3.6, objective from 3.5
-(:mod:`planners.sogudiff.expert.cost`).
+the paper's algorithm and numbers; the objective is
+:mod:`planners.sogudiff.expert.cost`.
 
 Per scene (style independent):
 
@@ -60,7 +60,7 @@ __all__ = ["ExpertBudget", "BUDGETS", "get_budget", "Mode", "ExpertResult", "Sam
 
 @dataclass(frozen=True)
 class ExpertBudget:
-    """Sizes and constants of the sampling expert (facts 3.6)."""
+    """Sizes and constants of the sampling expert."""
 
     n_uniform: int = 4096  #: i.i.d. uniform control sequences in the pool
     n_ar: int = 12288  #: smooth AR(1) sequences
@@ -126,7 +126,7 @@ class ExpertBudget:
 
 
 BUDGETS = {
-    # facts 3.6: 18,433-sequence pool, pre-sort to 4096, 8 seeds x 12 iterations x 2048 samples
+    # the paper's budget: 18,433-sequence pool, pre-sort to 4096, 8 seeds x 12 iterations x 2048 samples
     # (about 197k MPPI rollouts per style); n_modes = 4 as in the released generation command.
     "paper": ExpertBudget(n_modes=4),
     # sized for one core of this project's 2-core Xeon: median <= 0.1 s per (scene, style)
@@ -190,7 +190,7 @@ _U_MAX = np.array([C.A_MAX, C.ALPHA_MAX])
 def brake_controls(v0: float, w0: float, horizon: int = C.HORIZON, dt: float = C.DT) -> np.ndarray:
     """The braking sequence ``[H, 2]``: full deceleration (a = -1.5, v clipped at 0) and alpha driving omega to 0.
 
-    (The facts' brake is a = -1.5 for 4 steps then 0 with alpha = 0; that only
+    (The paper's brake is a = -1.5 for 4 steps then 0 with alpha = 0; that only
     removes 0.3 m/s, so we brake to a full stop and also stop turning.)
     """
     u = np.zeros((horizon, 2))
@@ -278,7 +278,7 @@ def _check_scalar(name, value, lo, hi, tol=1e-6) -> float:
 
 
 class SamplingExpert:
-    """The SoGuDiff demonstration expert (facts 3.6); see the module docstring for the algorithm.
+    """The SoGuDiff demonstration expert; see the module docstring for the algorithm.
 
     ``budget`` is a key of :data:`BUDGETS` ("paper", "default") or an
     :class:`ExpertBudget`; ``seed`` is the expert's base seed.

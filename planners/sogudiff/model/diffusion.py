@@ -1,4 +1,4 @@
-"""DDPM training objective and DDIM sampling coefficients (paper Sec. IV-A, eq. (1); sogudiff-facts 4.4).
+"""DDPM training objective and DDIM sampling coefficients (paper Sec. IV-A, eq. (1)).
 
 * Training: K = 100 steps, cosine schedule (diffusers ``squaredcos_cap_v2``, beta capped at 0.999),
   epsilon prediction, no sample clipping; ``L = E_{k, tau^0, eps} || eps - eps_theta(tau^k, k, c, s) ||^2``

@@ -1,4 +1,4 @@
-"""Compositional classifier-free guidance (paper Sec. IV-B, eq. (2); sogudiff-facts 5.2).
+"""Compositional classifier-free guidance (paper Sec. IV-B, eq. (2)).
 
 Per-axis mode (the paper's), six conditioning variants per denoising step::
 
@@ -30,7 +30,7 @@ import numpy as np
 from planners.base import STYLE_AXES, validate_style
 
 MODES = ("per_axis", "joint")
-CFG_MODES = ("union", "joint")  # how a checkpoint was trained (sogudiff-facts 4.5)
+CFG_MODES = ("union", "joint")  # how a checkpoint was trained
 ACTIVE_EPS = 1e-6
 
 

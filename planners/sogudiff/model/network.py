@@ -1,11 +1,11 @@
-"""The SoGuDiff noise network eps_theta(tau^k, k, c, s) (paper Sec. IV-A, Fig. 2a; sogudiff-facts 4.2-4.3).
+"""The SoGuDiff noise network eps_theta(tau^k, k, c, s) (paper Sec. IV-A, Fig. 2a).
 
 Two parts:
 
 * :class:`ConditionEncoder` maps the scene c (start (v0, omega0), goal, 10
   pedestrian slots with a validity mask, a 50x50 occupancy crop or the null map)
   and the style s (four per-axis tokens, each with its own learned null) to
-  tokens (65 with the facts' 7x7 map tokens, 32 with the default's 4x4),
+  tokens (65 with the paper's 7x7 map tokens, 32 with the default's 4x4),
   processed jointly by a small pre-norm transformer encoder.  A
   *conditioning variant* says which token groups are kept: ``scene_keep [B]``
   (False = scene dropped: start/goal/pedestrians replaced by their learned null
@@ -26,7 +26,7 @@ the U-Net before the first cross-attention sees no conditioning and runs once pe
 candidate instead of once per candidate and variant (``variants`` argument of
 :meth:`ConditionalUNet1D.forward`).
 
-Two sizes are configured in ``conf/sogudiff_model/``: ``paper`` (the facts'
+Two sizes are configured in ``conf/sogudiff_model/``: ``paper`` (the paper's
 network, 22 M parameters, for GPUs) and ``default`` (0.68 M parameters, scaled
 down for a 2-core CPU; the latency budget is in :mod:`planners.sogudiff.runtime`).
 The checkpoint format (EMA weights, config, normalisation statistics, code version)
@@ -54,19 +54,19 @@ MODEL_CODE_VERSION = 1
 @dataclass
 class ModelConfig:
     """Every size of the network; the defaults are ``conf/sogudiff_model/default.yaml``, ``paper.yaml`` holds the
-    facts' values (sogudiff-facts 4.2-4.3)."""
+    paper's values."""
 
     name: str = "default"
     horizon: int = HORIZON
-    # -- token encoder (facts 4.2)
+    # -- token encoder
     token_dim: int = 64
     encoder_layers: int = 2
     encoder_heads: int = 4
     encoder_ff: int = 128
     map_channels: tuple = (16, 32)  # the CNN's first two widths; the third is token_dim
     map_groups: int = 8
-    map_convs: int = 4  # stride-2 convolutions of the map CNN: 3 -> 7x7 = 49 tokens (facts), 4 -> 4x4 = 16
-    # -- denoiser (facts 4.3)
+    map_convs: int = 4  # stride-2 convolutions of the map CNN: 3 -> 7x7 = 49 tokens (the paper), 4 -> 4x4 = 16
+    # -- denoiser
     patch: int = 2  # waypoints folded into channels before the U-Net (1 = none, as in the paper)
     channels: tuple = (32, 64, 96)  # block_out_channels, one per level
     layers_per_block: int = 1
@@ -176,7 +176,7 @@ class ModelConfig:
 
 
 def _mlp(d_in: int, d: int) -> nn.Sequential:
-    """Linear -> LayerNorm -> SiLU -> Linear (the facts' token MLP)."""
+    """Linear -> LayerNorm -> SiLU -> Linear (the paper's token MLP)."""
     return nn.Sequential(nn.Linear(d_in, d), nn.LayerNorm(d), nn.SiLU(), nn.Linear(d, d))
 
 
@@ -188,7 +188,7 @@ def _learned(*shape) -> nn.Parameter:
 # Conditioning tokens and encoder
 # ----------------------------------------------------------------------------------------------
 class MapEncoder(nn.Module):
-    """Stride-2 3x3 convolutions with GroupNorm + SiLU: 50 -> 25 -> 13 -> 7 (49 tokens, the facts), or a
+    """Stride-2 3x3 convolutions with GroupNorm + SiLU: 50 -> 25 -> 13 -> 7 (49 tokens, the paper's), or a
     fourth one to 4x4 = 16 tokens (``map_convs = 4``)."""
 
     def __init__(self, cfg: ModelConfig):
@@ -211,7 +211,7 @@ class MapEncoder(nn.Module):
 
 
 class ConditionEncoder(nn.Module):
-    """Scene and style tokens (facts 4.2) and the joint transformer encoder.
+    """Scene and style tokens and the joint transformer encoder.
 
     Token order: start, goal, 10 pedestrian slots, 49 (or 16) map tokens, 4 style tokens.  Learned
     nulls: one per start/goal, one per pedestrian slot, 49 (16) null-map tokens (also used when the
@@ -460,7 +460,7 @@ class GEGLU(nn.Module):
 
 
 class AttentionBlock1D(nn.Module):
-    """Transformer1D-like block over the trajectory (facts 4.3): [self-attn], cross-attn, [GEGLU FF].
+    """Transformer1D-like block over the trajectory: [self-attn], cross-attn, [GEGLU FF].
 
     The lean form (default config) is ``x + CrossAttn(LN(x))``; the paper form adds GroupNorm +
     proj_in/proj_out, self-attention and the GEGLU feed-forward, each pre-normed with a residual.
@@ -495,7 +495,7 @@ class AttentionBlock1D(nn.Module):
 
 
 class ConditionalUNet1D(nn.Module):
-    """1-D U-Net eps_theta over ``[B, 2, 32]`` with step modulation and cross-attention (facts 4.3).
+    """1-D U-Net eps_theta over ``[B, 2, 32]`` with step modulation and cross-attention.
 
     Built as a flat plan of layers so the sampler can run the conditioning-free prefix (before the
     first cross-attention) once per candidate (``variants`` in :meth:`forward`).  Skips are

@@ -1,15 +1,15 @@
 """Escape fallback after a rejected projection (an extension, off by default; not in the paper).
 
-The paper's rule (Sec. IV-C, facts 6.4) answers a rejected projection with the controlled stop.  A
+The paper's rule (Sec. IV-C) answers a rejected projection with the controlled stop.  A
 robot that stands in the path of a pedestrian who does not see it (our pedestrians ignore the
 robot, as in CrowdNav) is then walked into: that is how most collisions of the style tables happen
 (a group walking abreast at the robot, README "Table II on the whole geometric suite").  With
 ``SoGuDiffPlanner(escape_headings=H)`` such a step, where standing would not keep the clearance
-(:func:`stop_rollout` comes closer than the 0.65 m of facts 6.1 to a predicted obstacle), projects
+(:func:`stop_rollout` comes closer than the 0.65 m clearance of the projection to a predicted obstacle), projects
 ``H`` escape references through the same OCP of eq. (3): straight lines from the robot at the
 ego-frame headings of :func:`fan_headings`, accelerating from the carried-over speed at the largest
 acceleration (:func:`escape_references`).  :func:`choose_escape` then keeps the plan with the largest
-predicted separation (:func:`min_separation`, the constant-velocity obstacle tracks of facts 6.1): an
+predicted separation (:func:`min_separation`, the constant-velocity obstacle tracks of the projection): an
 accepted escape if there is one, otherwise the least-penetrating solution where it keeps a margin more
 separation than the controlled stop would; if neither, the controlled stop.
 """
@@ -62,7 +62,7 @@ def escape_references(v0: float, headings: Sequence[float], config: ProjectionCo
 def min_separation(states: np.ndarray, pedestrians_ego, static_cells_ego,
                    config: ProjectionConfig = ProjectionConfig()) -> float:
     """Smallest centre distance (m) between the robot positions of ``states [N+1, >= 2]`` at nodes
-    1..N and the obstacle slots of facts 6.1 (the nearest pedestrians at constant velocity, the nearest
+    1..N and the projection's obstacle slots (the nearest pedestrians at constant velocity, the nearest
     static cells) at the same times; ``inf`` without obstacles."""
     return _separation(states, _used_tracks(pedestrians_ego, static_cells_ego, config), config)
 
@@ -85,7 +85,7 @@ def _separation(states: np.ndarray, tracks: np.ndarray, config: ProjectionConfig
 
 def stop_rollout(v0: float, w0: float, config: ProjectionConfig = ProjectionConfig()) -> np.ndarray:
     """States ``[N+1, 5]`` of braking from (v0, w0) at the largest deceleration and yaw deceleration
-    until standstill, then standing (the controlled stop of facts 6.4 continued over the horizon)."""
+    until standstill, then standing (the controlled stop continued over the horizon)."""
     if not (np.isfinite(v0) and np.isfinite(w0)):
         raise ValueError(f"stop_rollout: v0 and w0 must be finite, got {v0!r}, {w0!r}")
     cfg = config

@@ -1,6 +1,6 @@
 """SoGuDiff feasibility projection: the soft-constrained OCP of paper eq. (3), its acceptance and the action.
 
-Paper Sec. IV-C, eq. (3); exact constants from sogudiff-facts section 6.
+Paper Sec. IV-C, eq. (3), with the paper's constants.
 
 The selected candidate tau* (32 ego-frame waypoints, index 0 forced to the origin)
 is tracked by a unicycle under actuation limits and soft clearance constraints::
@@ -14,7 +14,7 @@ is tracked by a unicycle under actuation limits and soft clearance constraints::
 
 with state x = (p_x, p_y, theta, v, omega), control u = (a, alpha), N = 31
 intervals, Q_pos = 100, R = 0.01, Q_N = 1, z = 1e4, Z = 10 (the acados LINEAR_LS
-form of facts 6.2, hence the factors 1/2), and 30 obstacle slots: the 10 nearest
+form of the paper's setting, hence the factors 1/2), and 30 obstacle slots: the 10 nearest
 pedestrians propagated at constant velocity, o_kj = o_0j + k dt v_j, and the 20
 nearest occupied map cells (static), all with the centre-to-centre clearance
 r = 0.65 m (unused slots r = 0).  Constraints are imposed at nodes 1..N (the
@@ -42,7 +42,7 @@ Solvers (``ProjectionConfig.solver``)
 The CasADi variants are two orders of magnitude slower at this size (930 slacks);
 ``python -m bench.perf.projection`` prints the distribution per variant.
 
-Acceptance (facts 6.4): solver status OK or iteration budget reached, the
+Acceptance: solver status OK or iteration budget reached, the
 penetration depth r - sqrt(max(r^2 - max_slack, 0)) <= 0.1 m with max_slack the
 largest constraint violation max(0, r^2 - d^2) (m^2) over the returned nodes, and
 the largest node deviation ||p_k - p*_k|| (k >= 1) <= 5 m.  Otherwise a controlled
@@ -50,7 +50,7 @@ stop (:func:`controlled_stop`).  The returned states are the RK4 rollout of the
 optimised controls from x0, so they are dynamically consistent by construction
 and the acceptance check is on the trajectory the robot would actually follow.
 
-Action extraction (facts 6.5): interpolate the projected states at t = 0.25 s
+Action extraction: interpolate the projected states at t = 0.25 s
 (node 5), command (v, omega) clipped to the limits and to the per-step rate
 limits.
 """
@@ -86,7 +86,7 @@ SOLVERS = ("gn_sqp", "ipopt", "sqpmethod")
 # ---------------------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class ProjectionConfig:
-    """All constants of the projection OCP (facts 6.1-6.5) and the solver choice."""
+    """All constants of the projection OCP and the solver choice."""
 
     horizon_intervals: int = HORIZON - 1  # N = T - 1 = 31
     dt: float = PLAN_DT
@@ -236,7 +236,7 @@ def nearest_static_cells(local_map, k: int = 20, max_range: float = 5.0) -> np.n
 
 
 def obstacle_tracks(pedestrians_ego, static_cells_ego, config: ProjectionConfig = ProjectionConfig()):
-    """Obstacle slot centres ``[N+1, S, 2]`` at t = k dt and radii ``[S]`` (facts 6.1).
+    """Obstacle slot centres ``[N+1, S, 2]`` at t = k dt and radii ``[S]``.
 
     Slots 0..9: the nearest pedestrians at constant velocity; slots 10..29: the nearest
     static cells.  Unused slots are placed far away with radius 0.
@@ -263,7 +263,7 @@ def obstacle_tracks(pedestrians_ego, static_cells_ego, config: ProjectionConfig 
 
 
 def warm_start_from_reference(reference_xy, v0: float, w0: float, config: ProjectionConfig = ProjectionConfig()):
-    """Candidate warm start (facts 6.3): states ``[N+1, 5]`` and controls ``[N, 2]``.
+    """Candidate warm start: states ``[N+1, 5]`` and controls ``[N, 2]``.
 
     Heading, speed and yaw rate are finite-differenced from the waypoints (forward
     differences, heading unwrapped from theta_0 = 0 and held where the reference stands
@@ -425,11 +425,11 @@ class FeasibilityProjection:
 
 
 # ---------------------------------------------------------------------------------------------
-# action extraction and fallback (facts 6.4, 6.5)
+# action extraction and fallback
 # ---------------------------------------------------------------------------------------------
 def controlled_stop(v_prev: float, w_prev: float, accel_max: float = 1.5, alpha_max: float = math.pi,
                     dt_env: float = 0.25):
-    """Controlled stop (facts 6.4): v = max(0, v_prev - 1.5 * 0.25); omega moves toward 0 by pi * 0.25."""
+    """Controlled stop: v = max(0, v_prev - 1.5 * 0.25); omega moves toward 0 by pi * 0.25."""
     if not (np.isfinite(v_prev) and np.isfinite(w_prev)):
         raise ValueError(f"controlled_stop: v_prev and w_prev must be finite, got {v_prev!r}, {w_prev!r}")
     v = max(0.0, float(v_prev) - accel_max * dt_env)
@@ -442,7 +442,7 @@ def controlled_stop(v_prev: float, w_prev: float, accel_max: float = 1.5, alpha_
 def extract_action(result_or_states: Union[ProjectionResult, np.ndarray], v_prev: float, w_prev: float,
                    dt_env: float = 0.25, node_dt: float = 0.05, v_max: float = 1.0, omega_max: float = math.pi,
                    dv_max: float = 0.375, dw_max: float = 0.785):
-    """Command (v, omega) from the projected states at t = dt_env (facts 6.5).
+    """Command (v, omega) from the projected states at t = dt_env.
 
     The states ``[T, 5]`` are interpolated linearly at ``t = dt_env`` (node 5 for 0.25 s
     and 0.05 s nodes); v and omega are clipped to |v| <= v_max, |omega| <= omega_max and
