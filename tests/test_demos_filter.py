@@ -1,4 +1,4 @@
-"""Progress-matched curation of demonstrations (planners/sogudiff/demos_filter.py)."""
+"""Progress-matched curation of demonstrations (planners/sogudiff/data/filters.py)."""
 
 import json
 

@@ -1,4 +1,4 @@
-"""Escape fallback after a rejected projection (planners/sogudiff/escape.py): known values and cases."""
+"""Escape fallback after a rejected projection (planners/sogudiff/projection/escape.py): known values and cases."""
 
 import math
 

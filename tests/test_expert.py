@@ -1,4 +1,4 @@
-"""Tests of the SoGuDiff sampling expert (planners/sogudiff/expert.py)."""
+"""Tests of the SoGuDiff sampling expert (planners/sogudiff/expert/sampling.py)."""
 
 import dataclasses
 

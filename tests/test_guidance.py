@@ -1,4 +1,4 @@
-"""Per-axis and joint classifier-free guidance (paper eq. (2); planners/sogudiff/guidance.py)."""
+"""Per-axis and joint classifier-free guidance (paper eq. (2); planners/sogudiff/model/guidance.py)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The batched bfloat16 sampler (planners/sogudiff/runtime_bf16.py) against the float32 fused runtime."""
+"""The batched bfloat16 sampler (planners/sogudiff/runtime/bf16.py) against the float32 fused runtime."""
 
 import numpy as np
 import pytest

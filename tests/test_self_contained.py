@@ -33,6 +33,8 @@ def test_no_python_file_cites_an_outside_document():
 
 
 def test_the_patterns_catch_what_they_should():
-    for text in ("see DESIGN" + ".md section 3", "(sogudiff-" + "fa" + "cts 2.1)", "(fa" + "cts 6.4)", "../" + "shared/x"):
+    examples = ("see DESIGN" + ".md section 3", "(sogudiff-" + "fa" + "cts 2.1)", "(fa" + "cts 6.4)",
+                "../" + "shared/x")
+    for text in examples:
         assert any(p.search(text) for p in PATTERNS), text
     assert not any(p.search("the paper's constants") for p in PATTERNS)

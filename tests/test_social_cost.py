@@ -1,4 +1,4 @@
-"""Known-answer tests of the SoGuDiff expert objective (planners/sogudiff/cost.py)."""
+"""Known-answer tests of the SoGuDiff expert objective (planners/sogudiff/expert/cost.py)."""
 
 import math
 

@@ -1,5 +1,5 @@
-"""SoGuDiff network, DDIM sampling, fast runtime and checkpoint format (planners/sogudiff/model.py,
-diffusion.py, runtime.py)."""
+"""SoGuDiff network, DDIM sampling, fast runtime and checkpoint format (planners/sogudiff/model/ and
+planners/sogudiff/runtime/)."""
 
 from __future__ import annotations
 

@@ -18,5 +18,5 @@ retry_candidates: 0        # after a rejected projection, project up to this man
 # the config hashes of the shipped result directories stay valid)
 # escape_headings (default 0, the paper): after a rejected projection, where standing would come within the
 # clearance of a predicted obstacle, project this many escape references (a fan of headings) and follow the plan
-# that keeps farthest away (planners/sogudiff/escape.py); set it with +planner.escape_headings=8 (kept out of
+# that keeps farthest away (planners/sogudiff/projection/escape.py); set it with +planner.escape_headings=8 (kept out of
 # this file for the same reason)

@@ -1,5 +1,5 @@
 # SoGuDiff for deployment: the paper's planner (sogudiff.yaml) with two optional safety extensions that
-# are not in the paper's rule: the escape fallback (planners/sogudiff/escape.py: after a rejected
+# are not in the paper's rule: the escape fallback (planners/sogudiff/projection/escape.py: after a rejected
 # projection, where standing would come within the clearance of a predicted obstacle, project 8 escape
 # references and follow the one that keeps farthest away) and a stricter acceptance (a projected plan may
 # come at most 0.05 m inside the 0.65 m clearance instead of the paper's 0.1 m, i.e. at least 0.10 m from

@@ -1,6 +1,5 @@
-"""Build ``manifest.json`` for a demonstration directory and print its data-set card.
-
-    python -m planners.sogudiff.data.card data/demos/single_axis
+"""The data card of a demonstration directory: its ``manifest.json`` and the printed card
+(``python -m bench.diagnostics.demos_card <directory>`` writes and prints both).
 
 The manifest lists the finished shards, counts per arm, style histograms per
 axis (10 bins over [-1, 1], non-zero values only), the stopping count, total
@@ -10,7 +9,6 @@ generation time and the generator config (``generator.json``).  It is what
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 from pathlib import Path
@@ -70,14 +68,3 @@ def card(manifest: dict) -> str:
     for a, h in manifest["style_histograms"].items():
         lines.append(f"    {a:6s} {h}")
     return "\n".join(lines)
-
-
-def main(argv=None) -> None:
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("root")
-    args = p.parse_args(argv)
-    print(card(build_manifest(args.root)))
-
-
-if __name__ == "__main__":
-    main()

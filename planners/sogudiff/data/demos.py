@@ -5,7 +5,7 @@ locally (joblib) or on a cluster (submitit)::
 
     python -m planners.sogudiff.data.demos -m shard='range(0,48)' hydra/launcher=joblib   # ~100k single-axis demos
     python -m planners.sogudiff.data.demos arm=joint out_dir=data/demos/joint shard=0     # the joint-label ablation arm
-    python -m planners.sogudiff.data.card data/demos/single_axis                    # manifest + data-set card
+    python -m bench.diagnostics.demos_card data/demos/single_axis                  # manifest + data-set card
     python -m planners.sogudiff.data.demos -m shard='range(0,32)' source=training_encounters axes=[pass] \
         out_dir=data/demos/pass_encounters hydra/launcher=joblib                      # the pass-axis supplement
     python -m planners.sogudiff.data.demos -m shard='range(0,12)' source=crossing_encounters axes=[yield] \
