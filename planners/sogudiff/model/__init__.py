@@ -1,0 +1,1 @@
+"""The noise network, the diffusion schedule, the guidance combination and the checkpoint format."""
