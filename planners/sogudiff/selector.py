@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from envs.validation import check_fields
+from planners.sogudiff.conditioning import PLAN_DT
 
 __all__ = ["SelectorConfig", "candidate_terms", "select", "select_batch"]
 
@@ -35,7 +36,7 @@ class SelectorConfig:
     """Constants of the candidate reward."""
 
     safety_radius: float = 0.65  # safety_radius 0.5 x 1.3
-    dt: float = 0.05
+    dt: float = PLAN_DT
     w_collision: float = 10.0
     w_smooth: float = 1.0
     w_effort: float = 0.5

@@ -440,7 +440,7 @@ def controlled_stop(v_prev: float, w_prev: float, accel_max: float = 1.5, alpha_
 
 
 def extract_action(result_or_states: Union[ProjectionResult, np.ndarray], v_prev: float, w_prev: float,
-                   dt_env: float = 0.25, node_dt: float = 0.05, v_max: float = 1.0, omega_max: float = math.pi,
+                   dt_env: float = 0.25, node_dt: float = PLAN_DT, v_max: float = 1.0, omega_max: float = math.pi,
                    dv_max: float = 0.375, dw_max: float = 0.785):
     """Command (v, omega) from the projected states at t = dt_env.
 

@@ -9,6 +9,8 @@ import math
 import numpy as np
 from numba import njit
 
+from planners.sogudiff.conditioning import PLAN_DT
+
 NX = 5  # (p_x, p_y, theta, v, omega)
 NU = 2  # (a, alpha)
 
@@ -96,14 +98,14 @@ def rollout_nodes(x0, U, dt, nsub):
     return X
 
 
-def rk4_rollout(x0, controls, dt: float = 0.05, rk4_steps: int = 2) -> np.ndarray:
+def rk4_rollout(x0, controls, dt: float = PLAN_DT, rk4_steps: int = 2) -> np.ndarray:
     """States ``[N+1, 5]`` of the unicycle from ``x0`` under ``controls [N, 2]`` (RK4, ``rk4_steps`` per interval)."""
     x0 = np.ascontiguousarray(x0, dtype=np.float64).reshape(NX)
     U = np.ascontiguousarray(controls, dtype=np.float64).reshape(-1, NU)
     return rollout_nodes(x0, U, float(dt), int(rk4_steps))
 
 
-def rk4_interval_jacobian(x, u, dt: float = 0.05, rk4_steps: int = 2):
+def rk4_interval_jacobian(x, u, dt: float = PLAN_DT, rk4_steps: int = 2):
     """(x_next [5], A [5, 5], B [5, 2]) of one shooting interval (exposed for the CasADi cross-check)."""
     xn = np.empty(NX)
     D = np.empty((NX, NX + NU))
