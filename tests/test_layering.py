@@ -69,10 +69,8 @@ def test_no_upward_or_sideways_import():
                 bad.append(f"{where} (upward)")
             if top(name) == "baselines" and is_sogudiff(module):
                 bad.append(f"{where} (baselines -> SoGuDiff)")
-            if is_sogudiff(name) is False and top(name) == "planners" and top(module) == "baselines":
+            if top(name) == "planners" and top(module) == "baselines":
                 bad.append(f"{where} (planners -> baselines)")
-            if is_sogudiff(name) and top(module) == "baselines":
-                bad.append(f"{where} (SoGuDiff -> baselines)")
     assert not bad, "imports against the layering:\n" + "\n".join(bad)
 
 
@@ -98,3 +96,19 @@ def test_no_private_name_crosses_a_module():
 def test_the_checks_see_every_package():
     names = {name for name, _ in modules()}
     assert {"envs", "planners.base", "planners.sogudiff.planner", "baselines.sicnav", "bench.runner"} <= names
+
+
+def test_runtime_backends_import_only_the_shared_graph():
+    """Each sampler backend imports ``runtime.graph`` and no other runtime module (no cycle between backends);
+    only ``runtime.sampler``, the registry, knows them all."""
+    backends = {"planners.sogudiff.runtime." + b for b in ("fused", "torch_backend", "onnx_backend", "bf16")}
+    allowed = {"planners.sogudiff.runtime.graph"}
+    bad = []
+    for name, path in modules():
+        if name not in backends:
+            continue
+        _, found, _ = imports(name, path)
+        for module, _names, line in found:
+            if module.startswith("planners.sogudiff.runtime") and module not in allowed:
+                bad.append(f"{path.relative_to(ROOT)}:{line} imports {module}")
+    assert not bad, "a runtime backend imports another runtime module:\n" + "\n".join(bad)
