@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from planners.sogudiff.expert import cost as C
+from planners.sogudiff.expert import fields
 
 X0 = np.array([0.0, 0.0, 0.0, 0.6, 0.0])
 
@@ -208,7 +209,7 @@ def test_smoothness_known_answers():
 
 
 def test_goal_cost_known_answers():
-    field = C.GoalField([100.0, 0.0])
+    field = fields.GoalField([100.0, 0.0])
     assert C.goal_cost(straight(v=1.0), field, [0, 0, 0, 1.0, 0])[0] == pytest.approx(0.0, abs=1e-9)
     stall = C.rollout([0, 0, 0, 0, 0], np.zeros((1, 32, 2)))
     assert C.goal_cost(stall, field)[0] == pytest.approx(1.0)
@@ -217,7 +218,7 @@ def test_goal_cost_known_answers():
 def test_goal_field_geodesic_around_a_wall():
     occ = np.zeros((50, 50))
     occ[10:40, 35] = 1  # a wall at x = 2.0 from y = -3 to y = 3
-    f = C.GoalField([3.0, 0.0], occ)
+    f = fields.GoalField([3.0, 0.0], occ)
     d0 = f.distance(np.zeros((1, 2)))[0]
     assert d0 > 3.0 + 1.5  # must go around the wall end
     assert np.isfinite(d0)
@@ -225,13 +226,13 @@ def test_goal_field_geodesic_around_a_wall():
     # inside the blocked band the field is infinite
     assert np.isinf(f.distance(np.array([[2.1, 0.0]]))[0])
     # free map: geodesic ~ Euclidean
-    g = C.GoalField([3.0, 1.0], np.zeros((50, 50)))
+    g = fields.GoalField([3.0, 1.0], np.zeros((50, 50)))
     assert g.distance(np.zeros((1, 2)))[0] == pytest.approx(math.hypot(3, 1), rel=0.05)
 
 
 def test_goal_field_out_of_crop_goal_uses_border_subgoal():
     occ = np.zeros((50, 50))
-    f = C.GoalField([12.0, 0.0], occ)
+    f = fields.GoalField([12.0, 0.0], occ)
     assert f.subgoal[0] == pytest.approx(4.9) and abs(f.subgoal[1]) < 0.2
     np.testing.assert_array_equal(f.goal, [12.0, 0.0])
 
@@ -241,15 +242,15 @@ def test_goal_field_pedestrian_footprint_and_fallback():
     occ[:, 30] = 1  # wall at x = 1.1 with a door around y in [-0.4, 0.4)
     occ[23:27, 30] = 0
     ped_in_door = np.array([[1.1, 0.0, 0.0, 0.0]])
-    f_free = C.GoalField([3.0, 0.0], occ)
-    f_ped = C.GoalField([3.0, 0.0], occ, ped_in_door)
+    f_free = fields.GoalField([3.0, 0.0], occ)
+    f_ped = fields.GoalField([3.0, 0.0], occ, ped_in_door)
     # the only door is blocked by the standing person -> disconnected -> human-free field
     assert not f_ped.used_ped_blockers
     np.testing.assert_allclose(f_ped.field, f_free.field)
     # an open map: the person's footprint is a detour, the field is used
-    f_open = C.GoalField([3.0, 0.0], np.zeros((50, 50)), np.array([[1.5, 0.0, 0.0, 0.0]]))
+    f_open = fields.GoalField([3.0, 0.0], np.zeros((50, 50)), np.array([[1.5, 0.0, 0.0, 0.0]]))
     assert f_open.used_ped_blockers
-    assert f_open.distance(np.zeros((1, 2)))[0] > C.GoalField([3.0, 0.0], np.zeros((50, 50))).distance(
+    assert f_open.distance(np.zeros((1, 2)))[0] > fields.GoalField([3.0, 0.0], np.zeros((50, 50))).distance(
         np.zeros((1, 2)))[0] + 0.05
 
 
@@ -261,7 +262,7 @@ def test_hard_feasible_and_total_cost_inf():
     states = np.concatenate([s[:1], s_far], 0)
     feas = C.hard_feasible(states, ped)
     assert feas.tolist() == [False, True]
-    J = C.total_cost(states, ped, [0, 0, 0, 0], C.GoalField([5.0, 0.0]), X0)
+    J = C.total_cost(states, ped, [0, 0, 0, 0], fields.GoalField([5.0, 0.0]), X0)
     assert np.isinf(J[0]) and np.isfinite(J[1])
     # map clearance: a wall 0.2 m from the straight path
     occ = np.zeros((50, 50))
@@ -277,7 +278,7 @@ def test_total_cost_composition():
     u = rng.uniform(-1, 1, (64, 32, 2))
     s = C.rollout(X0, u)
     peds = np.array([[3.0, 1.0, -0.8, 0.0], [2.0, -2.0, 0.0, 0.7]])
-    field = C.GoalField([6.0, 0.0])
+    field = fields.GoalField([6.0, 0.0])
     ev = C.evaluate(s, peds, [0.3, -0.2, 0.5, 0.0], field, X0)
     social = sum(ev.terms[k] for k in C.SOCIAL_TERMS)
     expect = ev.terms["goal"] + 4.0 * social + 0.05 * ev.terms["smooth"]
@@ -287,7 +288,7 @@ def test_total_cost_composition():
 
 def test_geodesic_from_a_walled_in_source_does_not_raise():
     """A source whose neighbour cells are all blocked: only its own circle is reachable (was a skfmm error)."""
-    from planners.sogudiff.expert.cost import _fmm, cell_centres
+    from planners.sogudiff.expert.fields import _fmm, cell_centres
 
     X, Y = cell_centres(50, 0.2)
     blocked = np.ones((50, 50), dtype=bool)

@@ -52,6 +52,7 @@ import numpy as np
 
 from planners.base import STYLE_AXES
 from planners.sogudiff.expert import cost as C
+from planners.sogudiff.expert import fields
 from planners.sogudiff.expert.sampling import SamplingExpert, warmup
 
 TTC_CAP = 5.0
@@ -91,7 +92,7 @@ def scene_to_ego(scene) -> dict:
     peds = np.concatenate([pos, vel], axis=1) if scene.num_pedestrians else np.zeros((0, 4))
     occ = None
     if scene.occupancy is not None:
-        X, Y = C.cell_centres()
+        X, Y = fields.cell_centres()
         wx = x + c * X - s * Y
         wy = y + s * X + c * Y
         occ = scene.occupancy.is_occupied(np.stack([wx, wy], axis=-1)).astype(np.float32)

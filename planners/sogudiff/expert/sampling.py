@@ -53,6 +53,7 @@ import numpy as np
 
 from planners.base import validate_style
 from planners.sogudiff.expert import cost as C
+from planners.sogudiff.expert import fields
 
 __all__ = ["ExpertBudget", "BUDGETS", "get_budget", "Mode", "ExpertResult", "SamplingExpert", "brake_controls",
            "control_pool", "warmup"]
@@ -320,7 +321,7 @@ class SamplingExpert:
                 raise ValueError(f"ped_mask: expected shape ({raw.shape[0] if raw.ndim == 2 else '?'},) matching "
                                  f"peds_ego {raw.shape}, got {mask.shape}")
             peds_ego = raw[mask.astype(bool)]
-        peds = C.check_peds(peds_ego)
+        peds = fields.check_peds(peds_ego)
         if occupancy_ego is not None:
             occ = np.asarray(occupancy_ego)
             if occ.shape != (C.MAP_CELLS, C.MAP_CELLS):
@@ -337,7 +338,7 @@ class SamplingExpert:
 
         # per scene: goal field, pool, cheap filter, pre-sort
         t = time.perf_counter()
-        gfield = C.GoalField(goal, occupancy_ego, peds)
+        gfield = fields.GoalField(goal, occupancy_ego, peds)
         timings["field"] = time.perf_counter() - t
         t = time.perf_counter()
         rng = np.random.default_rng([self.seed, int(rng_seed)])
