@@ -2,7 +2,7 @@
 
 This is a from-scratch implementation of ``Agent::computeNewVelocity`` of the RVO2
 library (van den Berg, Guy, Lin, Manocha, "Reciprocal n-body collision avoidance",
-2011) as summarised in baselines-facts section 6.2, compiled with numba.  For each
+2011), compiled with numba.  For each
 *active* agent ``a`` (position ``p_a``, velocity ``v_a``, radius ``r_a`` = physical
 radius + ``radius_margin``, maximum speed ``vmax_a``, preferred velocity ``v_pref_a``):
 
@@ -36,7 +36,7 @@ radius + ``radius_margin``, maximum speed ``vmax_a``, preferred velocity ``v_pre
 
 The new velocity is holonomic with no acceleration limit (RVO2 ``Agent::update``).
 
-**CrowdNav equivalence.** CrowdNav (and the paper's environment, sogudiff-facts 2.3)
+**CrowdNav equivalence.** CrowdNav (and the paper's environment)
 builds a fresh RVO2 simulator per pedestrian and step, in which the other
 pedestrians get preferred velocity 0.  An agent's new velocity depends only on its
 own preferred velocity and on the *current* positions and velocities of the
@@ -59,6 +59,7 @@ import numpy as np
 from numba import njit
 
 from envs.types import OccupancyMap
+from envs.validation import check_fields
 
 #: RVO2's epsilon for parallel lines and the "already covered" test.
 RVO_EPSILON = 1e-5
@@ -66,7 +67,7 @@ RVO_EPSILON = 1e-5
 
 @dataclass(frozen=True)
 class OrcaParams:
-    """RVO2 parameters of the paper's pedestrians (sogudiff-facts 2.3).
+    """RVO2 parameters of the paper's pedestrians.
 
     ``radius_margin`` is added to every physical radius inside :func:`orca_velocities`
     (CrowdNav adds ``r + 0.01`` for every agent, so the combined radius of a pair is
@@ -80,10 +81,7 @@ class OrcaParams:
     radius_margin: float = 0.01
 
     def __post_init__(self):
-        for name in ("neighbor_dist", "time_horizon", "time_horizon_obst"):
-            val = getattr(self, name)
-            if not (isinstance(val, (int, float)) and math.isfinite(val) and val > 0):
-                raise ValueError(f"OrcaParams.{name} must be a positive finite number, got {val!r}")
+        check_fields(self, ("neighbor_dist", "time_horizon", "time_horizon_obst"))
         if not (isinstance(self.radius_margin, (int, float)) and math.isfinite(self.radius_margin)
                 and self.radius_margin >= 0):
             raise ValueError(f"OrcaParams.radius_margin must be a finite number >= 0, got {self.radius_margin!r}")
@@ -384,7 +382,7 @@ def _lp3(lp, ld, n, num_obst, begin, radius, rx, ry, pp, pd):
 
 
 @njit(cache=True)
-def _obstacle_lines(px, py, vx, vy, r, vmax, tau_obst, ov, onext, oprev, odir, oconvex, ob_idx, ob_d, lp, ld):
+def obstacle_lines(px, py, vx, vy, r, vmax, tau_obst, ov, onext, oprev, odir, oconvex, ob_idx, ob_d, lp, ld):
     """Obstacle neighbours and their ORCA lines (RVO2 computeObstacleNeighbors + first half of
     computeNewVelocity).  Returns the number of lines written to lp/ld."""
     m = ov.shape[0]
@@ -612,7 +610,7 @@ def _orca_kernel(pos, vel, pref, radius, max_speed, active, dt, neighbor_dist, m
 
         nl = 0
         if m > 0:
-            nl = _obstacle_lines(px, py, vx, vy, ra, vmax, tau_obst, ov, onext, oprev, odir, oconvex,
+            nl = obstacle_lines(px, py, vx, vy, ra, vmax, tau_obst, ov, onext, oprev, odir, oconvex,
                                  ob_idx, ob_d, lp, ld)
         num_obst = nl
 
@@ -725,7 +723,7 @@ def _scalar_array(value, name: str, n: int) -> np.ndarray:
 
 
 def preferred_velocities(positions, goals, pref_speeds=None) -> np.ndarray:
-    """CrowdNav's preferred velocity ``(goal - pos) / max(|goal - pos|, 1)`` (sogudiff-facts 2.3).
+    """CrowdNav's preferred velocity ``(goal - pos) / max(|goal - pos|, 1)``.
 
     Unit length when the goal is farther than 1 m, the raw offset otherwise.  With
     ``pref_speeds [N]`` the result is additionally multiplied by each agent's speed

@@ -1,6 +1,6 @@
 """Core value types shared by the simulator, the planners and the benchmark.
 
-Everything here is a plain dataclass over numpy arrays (DESIGN.md section 3):
+Everything here is a plain dataclass over numpy arrays:
 
 * :class:`OccupancyMap` - a static occupancy grid in the world frame.
 * :class:`Scene` - everything that determines an episode (robot start and goal,
@@ -21,7 +21,9 @@ from typing import Optional
 
 import numpy as np
 
-#: Robot and pedestrian radius of the paper's environment (sogudiff-facts 2.1).
+from envs.validation import check_number
+
+#: Robot and pedestrian radius of the paper's environment.
 DEFAULT_RADIUS = 0.25
 
 
@@ -82,8 +84,7 @@ class OccupancyMap:
         grid = np.asarray(self.grid).astype(bool)
         if grid.ndim != 2 or grid.shape[0] == 0 or grid.shape[1] == 0:
             raise ValueError(f"OccupancyMap.grid must be a non-empty 2-d array, got shape {grid.shape}")
-        if not np.isfinite(self.resolution) or self.resolution <= 0:
-            raise ValueError(f"OccupancyMap.resolution must be positive and finite, got {self.resolution!r}")
+        check_number(self.resolution, "OccupancyMap.resolution")
         origin = tuple(float(o) for o in self.origin)
         if len(origin) != 2 or not all(np.isfinite(origin)):
             raise ValueError(f"OccupancyMap.origin must be two finite numbers, got {self.origin!r}")
@@ -153,7 +154,7 @@ class OccupancyMap:
 
 @dataclass(frozen=True, eq=False)
 class Scene:
-    """Everything that determines one episode (DESIGN.md section 3).
+    """Everything that determines one episode.
 
     Pedestrian arrays have length N (N may be 0).  ``ped_group_ids`` is -1 for a
     pedestrian outside any group; members of one walking or standing group share
@@ -332,7 +333,7 @@ class Observation:
 
 @dataclass
 class EpisodeLog:
-    """A recorded episode (DESIGN.md section 3).
+    """A recorded episode.
 
     Index t = 0..T: ``robot_states[t]`` (x, y, theta, v, omega) and the pedestrian
     arrays are the state at time ``t * dt``; index t < T is the state recorded

@@ -1,12 +1,12 @@
-"""Progress-matched curation of demonstrations (planners/sogudiff/demos_filter.py)."""
+"""Progress-matched curation of demonstrations (planners/sogudiff/data/filters.py)."""
 
 import json
 
 import numpy as np
 import pytest
 
-from planners.sogudiff.dataset import FIELDS, DemoDataset
-from planners.sogudiff.demos_filter import filter_dir, keep_mask, main, progress
+from planners.sogudiff.data.dataset import FIELDS, DemoDataset
+from planners.sogudiff.data.filters import filter_dir, keep_mask, main, progress
 
 
 def _shard(progress_x, scene_ids, arms):

@@ -1,5 +1,5 @@
-"""SoGuDiff network, DDIM sampling, fast runtime and checkpoint format (planners/sogudiff/model.py,
-diffusion.py, runtime.py)."""
+"""SoGuDiff network, DDIM sampling, fast runtime and checkpoint format (planners/sogudiff/model/ and
+planners/sogudiff/runtime/)."""
 
 from __future__ import annotations
 
@@ -10,12 +10,12 @@ import pytest
 import torch
 import yaml
 
-from planners.sogudiff.dataset import NormStats
-from planners.sogudiff.diffusion import (alphas_cumprod, ddim_coefficients, ddim_scheduler, ddim_timesteps, q_sample,
-                                         train_scheduler)
-from planners.sogudiff.model import (MODEL_CODE_VERSION, ModelConfig, SoGuDiffCheckpoint, SoGuDiffModel,
-                                     checkpoint_dict, load_checkpoint, save_checkpoint)
-from planners.sogudiff.runtime import GuidedSampler
+from planners.sogudiff.data.dataset import NormStats
+from planners.sogudiff.model.diffusion import (alphas_cumprod, ddim_coefficients, ddim_scheduler, ddim_timesteps,
+                                               q_sample, train_scheduler)
+from planners.sogudiff.model.network import MODEL_CODE_VERSION, ModelConfig, SoGuDiffModel
+from planners.sogudiff.model.checkpoint import SoGuDiffCheckpoint, checkpoint_dict, load_checkpoint, save_checkpoint
+from planners.sogudiff.runtime.sampler import GuidedSampler
 
 CONF = Path(__file__).resolve().parents[1] / "conf" / "sogudiff_model"
 TINY = dict(name="tiny", token_dim=32, encoder_ff=64, map_channels=(8, 16), channels=(16, 32), attention_levels=(1,),
@@ -56,13 +56,13 @@ def eps(model, x, t, cond, style, scene_keep, style_keep):
 
 
 # ---------------------------------------------------------------------------------------------- configs
-def test_shipped_configs_build_and_paper_size_matches_facts():
+def test_shipped_configs_build_and_paper_size_matches_the_paper():
     sizes = {}
     for name in ("default", "paper"):
         cfg = ModelConfig.from_dict(yaml.safe_load((CONF / f"{name}.yaml").read_text()))
         assert cfg.name == name and cfg.num_tokens == {"default": 32, "paper": 65}[name]
         sizes[name] = sum(p.numel() for p in SoGuDiffModel(cfg).parameters())
-    assert 15e6 < sizes["paper"] < 30e6  # facts 4.3: ~20 M trainable parameters
+    assert 15e6 < sizes["paper"] < 30e6  # the paper's network: ~20 M trainable parameters
     assert sizes["default"] < 1.5e6
 
 

@@ -19,11 +19,11 @@ def planner():
 
 def start_episode(planner, episode_id):
     """Reset ``planner`` for ``geometric_100`` scene 50 under ``episode_id``; the scene's simulator."""
-    from bench.runner import scene_info
+    from planners.base import SceneInfo
     from envs.simulator import CrowdSim, SimConfig
 
     scene = get_scene("geometric_100", 50)
-    planner.reset(scene_info(scene, SimConfig(), 0, episode_id))
+    planner.reset(SceneInfo.from_scene(scene, SimConfig(), 0, episode_id))
     return CrowdSim(scene, SimConfig())
 
 
@@ -91,7 +91,8 @@ def test_fingerprint_is_the_checkpoint_content_hash(planner, tmp_path):
     import hashlib
     import shutil
 
-    from planners.sogudiff.planner import DEFAULT_CHECKPOINT, file_fingerprint
+    from planners.checkpoints import file_fingerprint
+    from planners.sogudiff.planner import DEFAULT_CHECKPOINT
 
     assert planner.fingerprint == hashlib.sha256(DEFAULT_CHECKPOINT.read_bytes()).hexdigest()[:16]
     copy = tmp_path / "copy.pt"
@@ -139,7 +140,7 @@ def test_evasive_stop_projects_a_braking_reference_after_a_rejection(planner, mo
     if accepted, followed instead of the controlled stop; otherwise the controlled stop as before."""
     import dataclasses
 
-    from planners.sogudiff.projection import braking_reference
+    from planners.sogudiff.projection.ocp import braking_reference
 
     sim = start_episode(planner, "evasive")
     obs = sim.observation()
@@ -170,7 +171,7 @@ def test_escape_fallback_after_a_rejection(planner, monkeypatch, escape_found):
     its plan if it returns one (counted as "escape"), else the controlled stop as before."""
     import dataclasses
 
-    import planners.sogudiff.escape as escape_mod
+    import planners.sogudiff.projection.escape as escape_mod
 
     sim = start_episode(planner, "escape")
     obs = sim.observation()
@@ -224,7 +225,7 @@ def test_deploy_config_is_the_paper_planner_with_both_safety_options():
 
 
 def test_braking_reference_known_values():
-    from planners.sogudiff.projection import ProjectionConfig, braking_reference
+    from planners.sogudiff.projection.ocp import ProjectionConfig, braking_reference
 
     cfg = ProjectionConfig()
     ref = braking_reference(0.9, cfg)  # a = 1.5 m/s^2: stops after 0.6 s (node 12) at 0.27 m

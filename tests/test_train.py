@@ -12,9 +12,9 @@ import pytest
 import torch
 from hydra import compose, initialize_config_dir
 
-from planners.sogudiff.dataset import SCENE_ID_STRIDE, DemoDataset, EpochSampler
-from planners.sogudiff.model import load_checkpoint
-from planners.sogudiff.runtime import GuidedSampler
+from planners.sogudiff.data.dataset import SCENE_ID_STRIDE, DemoDataset, EpochSampler
+from planners.sogudiff.model.checkpoint import load_checkpoint
+from planners.sogudiff.runtime.sampler import GuidedSampler
 from planners.sogudiff.train import MASK_NAMES, Trainer, draw_masks, lr_factor, mask_probabilities, train
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
@@ -202,7 +202,7 @@ def test_epoch_sampler_is_resumable():
 
 
 # ---------------------------------------------------------------------------------------------- dropout, schedule
-def test_structured_dropout_matches_the_facts():
+def test_structured_dropout_matches_the_paper():
     p = mask_probabilities("union", {"null": 0.1, "scene": 0.1, "axis": 0.05, "full": 0.6})
     np.testing.assert_allclose(p, [0.1, 0.1, 0.05, 0.05, 0.05, 0.05, 0.6])
     g = torch.Generator().manual_seed(0)

@@ -1,6 +1,6 @@
 """Rotated joint state and one-step lookahead of CrowdNav's value-based planners.
 
-Rotated joint state (baselines-facts 2.1).  For every (robot, pedestrian) pair a
+Rotated joint state.  For every (robot, pedestrian) pair a
 13-D vector in the frame whose x-axis points from the robot to its goal
 (rotation ``phi = atan2(g_y - p_y, g_x - p_x)``):
 
@@ -9,22 +9,21 @@ Rotated joint state (baselines-facts 2.1).  For every (robot, pedestrian) pair a
 * pedestrian part (7): relative position ``(p_x', p_y')``, velocity ``(v_x', v_y')``,
   radius ``r_h``, centre distance ``d_a`` and radius sum ``r + r_h``.
 
-One-step lookahead (baselines-facts 2.3, with ``query_env = false``): each discrete
+One-step lookahead (with ``query_env = false``): each discrete
 action is applied to the robot with the environment's own limits
 (:func:`envs.robot.enforce_limits`: speed, turn rate and both accelerations) and
 unicycle update; the pedestrians move at their observed velocity; the reward of the
-step is CrowdNav's (:class:`CrowdNavReward`) from the swept clearance
+step is CrowdNav's (:class:`envs.crowd_env.RewardConfig`) from the swept clearance
 (:func:`envs.geometry.swept_min_distance`) and the goal test, exactly as
 :class:`envs.simulator.CrowdSim` computes them.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
-from envs.types import Observation, RobotLimits
+from envs.crowd_env import RewardConfig
+from envs.types import Observation
 
 #: Layout of a pair vector: robot part then pedestrian part.
 SELF_DIM = 6
@@ -35,24 +34,13 @@ DIST_INDEX = 11
 DUMMY_DISTANCE = 15.0
 
 
-@dataclass(frozen=True)
-class CrowdNavReward:
-    """CrowdNav's reward (baselines-facts 1.4): +1 at the goal, -0.25 on a collision, and
-    ``(d_min - 0.2) * 0.5 * dt`` while the swept clearance ``d_min`` is below 0.2 m."""
-
-    success: float = 1.0
-    collision: float = -0.25
-    discomfort_dist: float = 0.2
-    discomfort_scale: float = 0.5
-
-
 def step_discount(gamma: float, dt: float, v_pref: float) -> float:
-    """CrowdNav's time-normalised per-step discount ``gamma ** (dt * v_pref)`` (baselines-facts 1.4)."""
+    """CrowdNav's time-normalised per-step discount ``gamma ** (dt * v_pref)``."""
     return float(gamma) ** (float(dt) * float(v_pref))
 
 
 def discounted_returns(rewards: np.ndarray, discount: float) -> np.ndarray:
-    """``V_i = sum_{t >= i} discount^(t - i) r_t``: the imitation-learning value targets (baselines-facts 2.4)."""
+    """``V_i = sum_{t >= i} discount^(t - i) r_t``: the imitation-learning value targets."""
     rewards = np.asarray(rewards, dtype=np.float64)
     out = np.empty_like(rewards)
     acc = 0.0
@@ -92,7 +80,7 @@ def observation_humans(obs: Observation, slots: int) -> tuple[np.ndarray, np.nda
 
 def rotate_joint_state(robot: np.ndarray, goal: np.ndarray, humans: np.ndarray, human_radii: np.ndarray,
                        robot_radius: float, v_pref: float) -> tuple[np.ndarray, np.ndarray]:
-    """The rotated joint state of baselines-facts 2.1 for ``M`` states at once.
+    """The rotated joint state (CrowdNav's, see the module docstring) for ``M`` states at once.
 
     robot ``[M, 5]`` (x, y, theta, v, omega), goal ``[M, 2]`` or ``(2,)``, humans
     ``[M, N, 4]`` (x, y, vx, vy, world frame), human_radii ``[M, N]`` or ``[N]``.
@@ -122,26 +110,9 @@ def rotate_joint_state(robot: np.ndarray, goal: np.ndarray, humans: np.ndarray, 
     return self_state.astype(np.float32), pairs.astype(np.float32)
 
 
-def propagate_robot(robot: np.ndarray, actions: np.ndarray, dt: float, limits: RobotLimits) -> np.ndarray:
-    """Next robot states ``[A, 5]`` for commanded ``actions [A, 2]`` = (v, omega) from ``robot (5,)``:
-    the clipping of :func:`envs.robot.enforce_limits`, then :func:`envs.robot.unicycle_step`."""
-    x, y, theta, v0, w0 = (float(c) for c in robot)
-    dv, dw = limits.accel_max * dt, limits.alpha_max * dt
-    v_lo, v_hi = max(limits.v_min, v0 - dv), min(limits.v_max, v0 + dv)
-    if v_lo > v_hi:
-        v_lo = v_hi = min(max(v0, limits.v_min), limits.v_max)
-    w_lo, w_hi = max(-limits.omega_max, w0 - dw), min(limits.omega_max, w0 + dw)
-    if w_lo > w_hi:
-        w_lo = w_hi = min(max(w0, -limits.omega_max), limits.omega_max)
-    v = np.clip(np.asarray(actions[:, 0], dtype=np.float64), v_lo, v_hi)
-    w = np.clip(np.asarray(actions[:, 1], dtype=np.float64), w_lo, w_hi)
-    th = (theta + w * dt + np.pi) % (2 * np.pi) - np.pi
-    return np.stack([x + v * dt * np.cos(th), y + v * dt * np.sin(th), th, v, w], axis=1)
-
-
 def lookahead_rewards(robot: np.ndarray, next_robot: np.ndarray, humans: np.ndarray, human_radii: np.ndarray,
                       mask: np.ndarray, goal: np.ndarray, robot_radius: float, goal_tolerance: float, dt: float,
-                      reward: CrowdNavReward) -> tuple[np.ndarray, np.ndarray]:
+                      reward: RewardConfig) -> tuple[np.ndarray, np.ndarray]:
     """Reward ``[A]`` and terminal flag ``[A]`` of moving from ``robot (5,)`` to each ``next_robot [A, 5]``
     while the pedestrians ``humans [N, 4]`` (valid where ``mask``) walk at constant velocity for ``dt``.
 

@@ -1,4 +1,4 @@
-"""Train CADRL, LSTM-RL, SARL or RGL: imitation of the ORCA robot, then deep V-learning (baselines-facts 2.4).
+"""Train CADRL, LSTM-RL, SARL or RGL: imitation of the ORCA robot, then deep V-learning.
 
     python -m baselines.value_rl.train model=sarl            # conf/train_value.yaml (Adam, as shipped)
     python -m baselines.value_rl.train model=cadrl export_to=baselines/value_rl/checkpoints/cadrl.pt
@@ -39,27 +39,18 @@ import numpy as np
 import torch
 from omegaconf import DictConfig, OmegaConf
 
+from planners.apps import print_summary, run_app
 from baselines.value_rl.networks import MODELS, build_value_network
 from baselines.value_rl.planner import ValuePolicy
-from baselines.value_rl.state import CrowdNavReward, discounted_returns
-from envs.simulator import CrowdSim, SimConfig, StepResult
+from baselines.value_rl.state import discounted_returns
+from envs.crowd_env import RewardConfig
+from envs.simulator import CrowdSim, SimConfig
 from envs.types import Outcome
 
 POLICY_KEYS = ("gamma", "v_pref", "speed_samples", "rotation_samples", "max_rotation", "slots")
 #: Columns of ``log.csv`` (imitation rows fill the first group, validation rows the second).
 LOG_COLUMNS = ("stage", "epoch", "loss", "states", "demos", "episode", "val_sr", "val_cr", "val_ttg", "val_return",
                "seconds")
-
-
-def step_reward(result: StepResult, dt: float, reward: CrowdNavReward) -> float:
-    """CrowdNav's reward of one environment step (baselines-facts 1.4); a timeout earns 0."""
-    if result.outcome is Outcome.SUCCESS:
-        return reward.success
-    if result.outcome.is_collision:
-        return reward.collision
-    if result.min_separation < reward.discomfort_dist:
-        return (result.min_separation - reward.discomfort_dist) * reward.discomfort_scale * dt
-    return 0.0
 
 
 def training_scene(seed: int):
@@ -136,7 +127,7 @@ class Trainer:
         torch.set_num_threads(int(cfg.threads))
         self.rng = np.random.default_rng(int(cfg.seed))
         self.sim_config = SimConfig(dt=float(cfg.env.dt), time_limit=float(cfg.env.time_limit))
-        self.reward = CrowdNavReward()
+        self.reward = RewardConfig(timeout=None)  # the timeout step is scored like a running step
         self.net = build_value_network(str(cfg.model))
         pol = cfg.policy
         self.policy = ValuePolicy(self.net, gamma=float(pol.gamma), v_pref=float(pol.v_pref), slots=int(pol.slots),
@@ -183,7 +174,7 @@ class Trainer:
             a = int(self.policy.select([obs], self.sim_config.limits, [tol], epsilon, self.rng)[0])
             res = sim.step(*map(float, self.policy.actions[a]))
             observations.append(obs)
-            rewards.append(step_reward(res, self.sim_config.dt, self.reward))
+            rewards.append(self.reward(res, self.sim_config.dt))
             obs = sim.observation()
         return observations, rewards, sim.outcome, obs
 
@@ -206,7 +197,7 @@ class Trainer:
     # -- stage 1: imitation ------------------------------------------------------------------
     def imitation(self) -> None:
         from baselines.orca_planner import OrcaPlanner
-        from bench.runner import scene_info
+        from planners.base import SceneInfo
 
         cfg = self.cfg.il
         if int(cfg.episodes) == 0:
@@ -218,13 +209,13 @@ class Trainer:
         for k in range(int(cfg.episodes)):
             scene = training_scene(int(self.cfg.train_seed) + 10_000_000 + k)
             sim = CrowdSim(scene, self.sim_config)
-            planner.reset(scene_info(scene, self.sim_config, k, k))
+            planner.reset(SceneInfo.from_scene(scene, self.sim_config, k, k))
             observations, rewards = [], []
             obs = sim.observation()
             while not sim.done:
                 res = sim.step(*planner.act(obs))
                 observations.append(obs)
-                rewards.append(step_reward(res, self.sim_config.dt, self.reward))
+                rewards.append(self.reward(res, self.sim_config.dt))
                 obs = sim.observation()
             if sim.outcome is Outcome.TIMEOUT:
                 continue
@@ -332,20 +323,13 @@ def train(cfg: DictConfig) -> dict:
     return Trainer(cfg).run()
 
 
-def _hydra_main():
-    import hydra
-
-    @hydra.main(version_base="1.3", config_path="pkg://conf", config_name="train_value")
-    def app(cfg: DictConfig):
-        best = train(cfg)
-        print("[train_value] best: " + ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
-                                                 for k, v in best.items()), file=sys.stderr)
-
-    return app
+def app(cfg: DictConfig) -> None:
+    """The Hydra task: train, then print the best validation row."""
+    print_summary("train_value", "best", train(cfg))
 
 
 def main():
-    _hydra_main()()
+    run_app(app, "train_value")
 
 
 if __name__ == "__main__":

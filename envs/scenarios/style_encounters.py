@@ -4,7 +4,7 @@ Supplements to the :mod:`~envs.scenarios.training` stream for the *yield* and *g
 style axes, built like :mod:`~envs.scenarios.encounters` is for the pass axis (a
 deviation from the paper's recipe, which draws every demonstration from the
 ``training`` stream).  Measured with the sampling expert (best mode, one plan per
-scene at the axis' -1 / 0 / +1, other axes 0; ``python -m planners.sogudiff.expert_axes``):
+scene at the axis' -1 / 0 / +1, other axes 0; ``python -m bench.diagnostics.expert_axes``):
 on the 173 crossing scenes (``side``, ``frontal``, ``pincer``, ``mixed``) among
 ``training`` scenes 200,000-200,999, yield +1 makes *more* forward progress in the
 1.55 s plan than -1 (0.40 vs 0.32 m; the right way by > 0.1 m in 9 %), and on its 91
@@ -83,12 +83,12 @@ GROUP_LATERAL = 1.6
 GROUP_DRIFT_STD = 0.15
 
 
-def _point(pl: "T._Placement", along: float, lateral: float) -> tuple[float, float]:
+def _point(pl: "T.Placement", along: float, lateral: float) -> tuple[float, float]:
     d, p = pl.d, pl.perp
     return along * d[0] + lateral * p[0], along * d[1] + lateral * p[1]
 
 
-def _crossing(pl: "T._Placement") -> bool:
+def _crossing(pl: "T.Placement") -> bool:
     """Place the crossers (all or nothing); True when placed."""
     rng = pl.rng
     cx = rng.uniform(CONFLICT_ALONG[0], min(CONFLICT_ALONG[1], max(CONFLICT_ALONG[0], pl.length)))
@@ -106,7 +106,7 @@ def _crossing(pl: "T._Placement") -> bool:
         if abs(lat) > MAX_OFFSET:
             return False
         x, y = _point(pl, along, lat)
-        ux, uy = T._rot(heading * pl.perp[0], heading * pl.perp[1], rng.normal(0.0, CROSS_AIM_STD))
+        ux, uy = T.rotate(heading * pl.perp[0], heading * pl.perp[1], rng.normal(0.0, CROSS_AIM_STD))
         state = [x, y, ux * v, uy * v]
         if not pl.admissible(*state, members):
             return False
@@ -116,7 +116,7 @@ def _crossing(pl: "T._Placement") -> bool:
     return True
 
 
-def _group(pl: "T._Placement") -> bool:
+def _group(pl: "T.Placement") -> bool:
     """Place the group (all or nothing); True when placed."""
     rng = pl.rng
     sizes = list(GROUP_SIZES)

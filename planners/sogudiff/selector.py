@@ -1,4 +1,4 @@
-"""SoGuDiff candidate selector (paper Sec. IV-B, last paragraph; sogudiff-facts 5.3).
+"""SoGuDiff candidate selector (paper Sec. IV-B, last paragraph).
 
 The deployed selector does not use the social cost: each de-normalised candidate
 tau (ego frame, metres, ``[T, 2]`` with T = 32 waypoints at 0.05 s) gets the reward
@@ -25,15 +25,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from envs.validation import check_fields
+from planners.sogudiff.conditioning import PLAN_DT
+
 __all__ = ["SelectorConfig", "candidate_terms", "select", "select_batch"]
 
 
 @dataclass(frozen=True)
 class SelectorConfig:
-    """Constants of the candidate reward (facts 5.3)."""
+    """Constants of the candidate reward."""
 
     safety_radius: float = 0.65  # safety_radius 0.5 x 1.3
-    dt: float = 0.05
+    dt: float = PLAN_DT
     w_collision: float = 10.0
     w_smooth: float = 1.0
     w_effort: float = 0.5
@@ -44,10 +47,7 @@ class SelectorConfig:
     static_range: float = 5.0
 
     def __post_init__(self):
-        for name in ("safety_radius", "dt", "static_range"):
-            val = getattr(self, name)
-            if not np.isfinite(val) or val <= 0:
-                raise ValueError(f"SelectorConfig.{name} must be positive and finite, got {val!r}")
+        check_fields(self, ("safety_radius", "dt", "static_range"))
         for name in ("w_collision", "w_smooth", "w_effort", "w_goal", "effort_lateral", "goal_mean_weight"):
             val = getattr(self, name)
             if not np.isfinite(val) or val < 0:
@@ -146,7 +146,7 @@ def select(candidates, goal_ego, pedestrians_ego=None, static_cells=None, config
 
     ``candidates [N, T, 2]`` (ego frame, metres), ``goal_ego [2]``, ``pedestrians_ego [M, 4]``
     (x, y, vx, vy; M may be 0 or None), ``static_cells [K, 2]`` occupied-cell centres
-    (e.g. :func:`planners.sogudiff.projection.nearest_static_cells`; the 20 nearest within
+    (e.g. :func:`planners.sogudiff.projection.ocp.nearest_static_cells`; the 20 nearest within
     5 m are used).
     """
     c = _check(candidates, "candidates", 3, 2)

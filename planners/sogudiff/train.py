@@ -1,4 +1,4 @@
-"""Training of the SoGuDiff noise network (paper Sec. IV-A; sogudiff-facts 4.4-4.6).  A Hydra app::
+"""Training of the SoGuDiff noise network (paper Sec. IV-A).  A Hydra app::
 
     python -m planners.sogudiff.train data_dir=data/demos/single_axis steps=200000
     python -m planners.sogudiff.train data_dir=... sogudiff_model=paper device=cuda batch_size=128
@@ -38,11 +38,13 @@ import numpy as np
 import torch
 from omegaconf import DictConfig, OmegaConf
 
-from planners.sogudiff.dataset import ARMS_FOR_CFG_MODE, DemoDataset, EpochSampler, NormStats
-from planners.sogudiff.diffusion import DiffusionConfig, alphas_cumprod, denoising_loss
-from planners.sogudiff.guidance import FULL, NULL, SCENE, AXES
-from planners.sogudiff.model import (ModelConfig, SoGuDiffModel, checkpoint_dict, count_parameters,
-                                     read_checkpoint_dict, save_checkpoint)
+from planners.apps import print_summary, run_app
+from planners.sogudiff.data.dataset import DemoDataset, EpochSampler, NormStats
+from planners.sogudiff.conditioning import ARMS_FOR_CFG_MODE
+from planners.sogudiff.model.diffusion import DiffusionConfig, alphas_cumprod, denoising_loss
+from planners.sogudiff.model.guidance import FULL, NULL, SCENE, AXES
+from planners.sogudiff.model.network import ModelConfig, SoGuDiffModel, count_parameters
+from planners.sogudiff.model.checkpoint import checkpoint_dict, read_checkpoint_dict, save_checkpoint
 
 #: Mask categories of the structured dropout, in a fixed order (columns of the validation log).
 MASKS = (NULL, SCENE) + AXES + (FULL,)
@@ -50,7 +52,7 @@ MASK_NAMES = tuple(m.name for m in MASKS)
 
 
 def mask_probabilities(cfg_mode: str, dropout: dict) -> np.ndarray:
-    """Probabilities over :data:`MASKS` for a training mode (sogudiff-facts 4.5)."""
+    """Probabilities over :data:`MASKS` for a training mode."""
     if cfg_mode == "union":
         p = [dropout["null"], dropout["scene"]] + [dropout["axis"]] * 4 + [dropout["full"]]
     elif cfg_mode == "joint":
@@ -369,20 +371,13 @@ def train(cfg: DictConfig) -> dict:
     return Trainer(cfg).run()
 
 
-def _hydra_main():
-    import hydra
-
-    @hydra.main(version_base="1.3", config_path="pkg://conf", config_name="train")
-    def app(cfg: DictConfig):
-        last = train(cfg)
-        print("[train] done: " + ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
-                                           for k, v in last.items()), file=sys.stderr)
-
-    return app
+def app(cfg: DictConfig) -> None:
+    """The Hydra task: train, then print the last logged row."""
+    print_summary("train", "done", train(cfg))
 
 
 def main():
-    _hydra_main()()
+    run_app(app, "train")
 
 
 if __name__ == "__main__":
