@@ -7,6 +7,9 @@ every job: for each job the planner config it started from, the dotted keys of i
 (Hydra's own keys left out) that differ from that planner config's plain job, and the sha256 of its resolved
 planner YAML (the text the evaluator hashes, key order included).  ``BASES`` pins those plain jobs, so the
 reconstruction ``BASES job + differing keys`` is the old job itself.
+
+Classes that moved to another module since (:data:`MOVED`) are mapped back to their old import path before
+the comparison: their configs' hashes changed with the path, everything else must not.
 """
 
 from __future__ import annotations
@@ -187,6 +190,11 @@ PRESETS = {
 }
 
 
+#: ``_target_`` paths changed by moves of the code since the expected values were taken: new -> old
+MOVED = {"planners.sogudiff.expert.online_expert.OnlineExpertPlanner":
+         "planners.sogudiff.online_expert.OnlineExpertPlanner"}
+
+
 def _canon(x) -> str:
     return json.dumps(x, sort_keys=True)
 
@@ -214,6 +222,8 @@ def composer():
         choice = cfg.hydra.runtime.choices.planner
         OmegaConf.set_struct(cfg, False)
         del cfg["hydra"]
+        if cfg.planner.get("_target_") in MOVED:
+            cfg.planner._target_ = MOVED[cfg.planner._target_]
         return choice, OmegaConf.to_container(cfg, resolve=True), _yaml_hash(cfg.planner)
 
     def full(overrides):

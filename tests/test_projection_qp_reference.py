@@ -1,7 +1,7 @@
 """The projection's QP sub-problem against a reference solution posed in cvxpy.
 
-Each Gauss-Newton iteration of the projection (planners/sogudiff/projection.py, ``_gn_sqp``) solves one
-stage-wise QP with the in-house interior-point method ``_qp_ipm``: the linearised dynamics, the control and
+Each Gauss-Newton iteration of the projection (``planners.sogudiff.projection.qp.gn_sqp``) solves one
+stage-wise QP with the in-house interior-point method ``qp_ipm``: the linearised dynamics, the control and
 state boxes and the soft, linearised clearance rows (see its docstring).  Here the same QP is built for
 random well-posed instances (a reference path, an initial speed and yaw rate, pedestrians moving at
 constant velocity near the path; linearised at the warm start of the reference, as the first SQP
@@ -17,14 +17,14 @@ import cvxpy as cp
 import numpy as np
 import pytest
 
-from planners.sogudiff.projection import (ProjectionConfig, _qp_ipm, rk4_interval_jacobian,
-                                          warm_start_from_reference)
+from planners.sogudiff.projection.ocp import ProjectionConfig, warm_start_from_reference
+from planners.sogudiff.projection.qp import qp_ipm, rk4_interval_jacobian
 
 CFG = ProjectionConfig()
 
 
 def _instance(seed: int):
-    """The QP of the first SQP iteration on a random scene: arrays in ``_qp_ipm``'s argument order."""
+    """The QP of the first SQP iteration on a random scene: arrays in ``qp_ipm``'s argument order."""
     rng = np.random.default_rng(seed)
     N, dt = CFG.horizon_intervals, CFG.dt
     t = np.arange(N + 1) * dt
@@ -91,7 +91,7 @@ def test_qp_solver_matches_the_cvxpy_reference(seed):
     inst = _instance(seed)
     N, p = inst[0].shape[0], inst[11].shape[0]
     du, dx, s = np.empty((N, 2)), np.empty((N + 1, 5)), np.empty(p)
-    iters, status = _qp_ipm(*inst, CFG.qp_max_iters, CFG.qp_tol, du, dx, s)
+    iters, status = qp_ipm(*inst, CFG.qp_max_iters, CFG.qp_tol, du, dx, s)
     assert status == 0, (status, iters)
     ref_du, ref_dx, ref_s, ref_obj = _cvxpy_reference(inst)
     obj = _objective(du, dx, s, inst)

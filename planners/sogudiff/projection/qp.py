@@ -132,7 +132,7 @@ def _step_to_boundary(t, dtv, lam, dl, a):
 
 
 @njit(cache=True)
-def _qp_ipm(A, B, dfc, wpos, eref, r_ctrl, ubar, lbu, ubu, lbx, ubx, rk, rG, rh, z, Z, max_iter, tol,
+def qp_ipm(A, B, dfc, wpos, eref, r_ctrl, ubar, lbu, ubu, lbx, ubx, rk, rG, rh, z, Z, max_iter, tol,
             du, dx, s, mu0=1.0, tmin=1e-2):
     """Solve the SQP subproblem (the QP of one Gauss-Newton iteration) in stage-wise form.
 
@@ -477,7 +477,7 @@ def gn_sqp(ref, x0, obs, rad, Xw, Uw, dt, nsub, q_pos, q_term, r_ctrl, z, Z, v_m
     ``ref [N+1, 2]``, ``x0 [5]``, ``obs [N+1, S, 2]`` obstacle centres per node, ``rad [S]``
     (0 = unused slot), ``Xw [N+1, 5]`` / ``Uw [N, 2]`` the warm start (updated in place).
     Each iteration linearises the RK4 intervals and the clearance rows at the current
-    iterate and takes the full QP step (:func:`_qp_ipm`).  Returns (status, iterations,
+    iterate and takes the full QP step (:func:`qp_ipm`).  Returns (status, iterations,
     qp_iterations_total) with status 0 = converged (step inf-norm < tol), 1 = iteration
     budget reached, 2 = QP failure.
     """
@@ -557,7 +557,7 @@ def gn_sqp(ref, x0, obs, rad, Xw, Uw, dt, nsub, q_pos, q_term, r_ctrl, z, Z, v_m
                 rG[i, 1] = 2.0 * d1
                 rh[i] = d0 * d0 + d1 * d1 - rad[j] * rad[j]
                 i += 1
-        nqp, qst = _qp_ipm(A, B, dfc, wpos, eref, r_ctrl, Uw, lbu, ubu, lbx, ubx, rk, rG, rh, z, Z,
+        nqp, qst = qp_ipm(A, B, dfc, wpos, eref, r_ctrl, Uw, lbu, ubu, lbx, ubx, rk, rG, rh, z, Z,
                            qp_max_iter, qp_tol, du, dx, s, mu0, tmin)
         qp_total += nqp
         if qst == 2:
