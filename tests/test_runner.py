@@ -217,7 +217,7 @@ def test_sogudiff_episode_replays_alone_as_in_the_sweep(tmp_path):
 def test_online_expert_episode_replays_alone_as_after_another():
     """The other stochastic planner (the sampling expert replanned every step) draws from the episode's own
     seed and step only: an episode run after another one equals the same episode run alone."""
-    from planners.sogudiff.online_expert import OnlineExpertPlanner
+    from planners.sogudiff.expert.online_expert import OnlineExpertPlanner
 
     scenes = [get_scene("geometric_100", i) for i in (1, 2)]
     after = {log.index: m for log, m in run_episodes(OnlineExpertPlanner(), scenes, batch_size=1)}[2]
