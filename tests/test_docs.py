@@ -282,3 +282,39 @@ def test_readme_parts_sweep_runs_with_joblib(tmp_path):
     jobs = sorted(p.parent.name for p in tmp_path.glob("*/episodes.parquet"))
     assert jobs == [f"planner={p},suite.part={k},suite.parts=2,suite.stop=4" for p in ("orca", "sfm") for k in (0, 1)]
     assert sum(len(pd.read_parquet(tmp_path / j / "episodes.parquet")) for j in jobs) == 8
+
+
+#: A markdown link or image, ``[text](target)`` / ``![alt](target "title")``: group 1 is the target.
+LINK = re.compile(r"!?\[[^\]]*\]\(\s*<?([^)\s>]+)>?(?:\s+\"[^\"]*\")?\s*\)")
+README_MAX_LINES = 260
+
+
+def _links(text: str) -> list[str]:
+    """The targets of every link and image of a markdown text outside fenced blocks and inline code."""
+    prose = re.sub(r"`[^`]*`", "", FENCE.sub("", text))
+    return LINK.findall(prose)
+
+
+def test_links_finds_links_and_images_outside_code():
+    text = "see [a](docs/a.md#x) and ![f](fig.png \"t\")\n```\n[no](code.md)\n```\n`[no](span.md)` [w](https://x.org)"
+    assert _links(text) == ["docs/a.md#x", "fig.png", "https://x.org"]
+
+
+def test_every_relative_link_and_image_exists():
+    """Every relative link and image of README.md and docs/*.md names a file or folder of the tree (resolved
+    from the document's folder; a ``#anchor`` is ignored, and so are URLs and in-page anchors)."""
+    dead = []
+    for path in DOCS:
+        for target in _links(_doc_text(path)):
+            if re.match(r"[a-z][a-z0-9+.-]*:", target) or target.startswith("#"):
+                continue
+            file = target.split("#", 1)[0]
+            resolved = (path.parent / file).resolve()
+            if not resolved.exists() or REPO not in (resolved, *resolved.parents):
+                dead.append(f"{path.relative_to(REPO)}: {target}")
+    assert not dead, "dead relative links:\n" + "\n".join(dead)
+
+
+def test_readme_is_short():
+    lines = len(_doc_text(REPO / "README.md").splitlines())
+    assert lines <= README_MAX_LINES, f"README.md has {lines} lines (at most {README_MAX_LINES})"
