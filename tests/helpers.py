@@ -3,8 +3,19 @@
 from __future__ import annotations
 
 import numpy as np
+from omegaconf import OmegaConf
 
 from envs.types import OccupancyMap, Scene
+
+
+def job_cfg(target="planners.simple.StraightToGoal", suite="random_crowd", start=0, stop=3, batch=4, **planner):
+    """An evaluator job config: ``planner._target_`` = ``target`` with ``planner`` keys, scenes [start, stop)."""
+    return OmegaConf.create({
+        "planner": {"_target_": target, **planner},
+        "suite": {"name": suite, "start": start, "stop": stop},
+        "env": {"dt": 0.25, "time_limit": 25.0, "robot_visible": False, "num_observed": 10},
+        "run": {"batch_size": batch, "seed": 0, "save_logs": False, "progress": False, "flush_seconds": 0.0},
+    })
 
 
 def make_scene(robot=(0.0, 0.0, 0.0), goal=(6.0, 0.0), peds=(), ped_goals=None, v0=0.0, speeds=None,

@@ -13,17 +13,11 @@ from bench.runner import run_episodes
 from bench.store import ConfigMismatchError
 from envs.scenarios import get_scene
 from planners.base import Planner, PlannerMetadata
+from tests.helpers import job_cfg
 
 REPO = Path(__file__).resolve().parent.parent
 
 
-def job_cfg(target="planners.simple.StraightToGoal", suite="random_crowd", start=0, stop=3, batch=4, **planner):
-    return OmegaConf.create({
-        "planner": {"_target_": target, **planner},
-        "suite": {"name": suite, "start": start, "stop": stop},
-        "env": {"dt": 0.25, "time_limit": 25.0, "robot_visible": False, "num_observed": 10},
-        "run": {"batch_size": batch, "seed": 0, "save_logs": False, "progress": False, "flush_seconds": 0.0},
-    })
 
 
 class FaultyPlanner(Planner):

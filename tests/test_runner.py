@@ -8,23 +8,13 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from omegaconf import OmegaConf
-
 from bench.evaluate import EpisodeErrors, evaluate
 from bench.runner import episode_seed, run_episodes
 from envs.scenarios import get_scene
 from planners.base import Planner, PlannerMetadata
+from tests.helpers import job_cfg
 
 REPO = Path(__file__).resolve().parent.parent
-
-
-def job_cfg(target, suite="random_crowd", start=0, stop=8, batch=4, **planner):
-    return OmegaConf.create({
-        "planner": {"_target_": target, **planner},
-        "suite": {"name": suite, "start": start, "stop": stop},
-        "env": {"dt": 0.25, "time_limit": 25.0, "robot_visible": False, "num_observed": 10},
-        "run": {"batch_size": batch, "seed": 0, "save_logs": False, "progress": False, "flush_seconds": 0.0},
-    })
 
 
 class Crashy(Planner):
@@ -64,7 +54,7 @@ class Recovering(Planner):
 
 # --- errors and faults ------------------------------------------------------------------------
 def test_errors_count_as_failures_in_the_summary(tmp_path, capsys):
-    df = evaluate(job_cfg("tests.test_runner.Crashy", batch=1), tmp_path)
+    df = evaluate(job_cfg("tests.test_runner.Crashy", stop=8, batch=1), tmp_path)
     line = capsys.readouterr().out
     assert len(df) == 8 and (df["outcome"] == "error").sum() == 5
     assert "SR 37.5%" in line and "ER 62.5%" in line and "5 errors" in line
