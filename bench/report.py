@@ -28,9 +28,7 @@ import numpy as np
 import pandas as pd
 
 from bench.metrics import AGGREGATE_METRICS, METRIC_COLUMNS, SOCIAL_METRICS, aggregate
-from bench.store import REQUIRED_COLUMNS, read_job  # noqa: F401 (REQUIRED_COLUMNS re-exported)
-
-STYLE_COLUMNS = ["style_prox", "style_pass", "style_yield", "style_group"]
+from bench.store import REQUIRED_COLUMNS, STYLE_COLUMNS, read_job  # noqa: F401 (REQUIRED_COLUMNS re-exported)
 #: Columns a results file must have (the schema is bench.store's); the optional ones are filled in when missing:
 #: OPTIONAL_COLUMNS maps each optional column of bench.store.EPISODE_COLUMNS to its default.
 OPTIONAL_COLUMNS = {"category": "", **{c: np.nan for c in STYLE_COLUMNS}, "error_message": "", "git_commit": "",
@@ -598,9 +596,8 @@ def write_report(root, out_dir=None, n_boot: int = 10000, seed: int = 0) -> dict
 
 def fault_summary(df: pd.DataFrame) -> str:
     """A Markdown section listing, per planner label, the episodes that ended in an error or in which the
-    planner recovered from faults of its own, with the first message of each kind; "" when there are none."""
-    df = df.assign(faults=df["faults"] if "faults" in df else 0.0,
-                   fault_message=df["fault_message"] if "fault_message" in df else "")
+    planner recovered from faults of its own, with the first message of each kind; "" when there are none.
+    ``df`` is a :func:`load_results` frame (its optional columns filled)."""
     err = df["error"].fillna(0) != 0
     faulty = pd.to_numeric(df["faults"], errors="coerce").fillna(0) > 0
     if not (err.any() or faulty.any()):
