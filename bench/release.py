@@ -30,7 +30,8 @@ from typing import Optional, Sequence
 
 import yaml
 
-CONF_DIR = Path(__file__).resolve().parent.parent / "conf"
+REPO_ROOT = Path(__file__).resolve().parent.parent
+CONF_DIR = REPO_ROOT / "conf"
 MANIFEST = "MANIFEST.yaml"
 
 
@@ -167,7 +168,7 @@ def machine() -> dict:
         pass
     isa = [f for f in ("avx2", "avx512f", "avx512_bf16", "amx_bf16") if f" {f}" in flags]
     return {"cpu": cpu, "cores": os.cpu_count(), "isa": isa, "python": platform.python_version(),
-            "torch": torch.__version__, "numpy": numpy.__version__}
+            "torch": str(torch.__version__), "numpy": str(numpy.__version__)}
 
 
 class ReleaseLock:
@@ -292,6 +293,7 @@ def read_manifest(folder: Path) -> Optional[dict]:
 # --- the command ----------------------------------------------------------------------------------
 def main(argv: Optional[Sequence[str]] = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m bench.release", description=__doc__.split("\n")[0])
+    parser.add_argument("--plan", default=None, help="the plan file (default: the package's conf/release.yaml)")
     parser.add_argument("--root", default="results/reference", help="where the artefact folders go "
                         "(default results/reference, relative to the current directory)")
     parser.add_argument("--only", default=None, help="comma-separated artefact names (default: all, in order)")
@@ -302,9 +304,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                         "docs/results.md; '' to skip it)")
     args = parser.parse_args(argv)
     root = Path(args.root).resolve()
-    repo = Path(__file__).resolve().parent.parent
+    repo = REPO_ROOT
     try:
-        artefacts = select(load_plan(), args.only)
+        plan = load_plan(args.plan)
+        artefacts = select(plan, args.only)
         jobs = {a.name: {r.dir: planned_jobs(r) for r in a.runs} for a in artefacts}
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
@@ -336,8 +339,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         if args.docs:
             from bench.release_docs import write_results_page
 
-            all_artefacts = load_plan()
-            print(f"[release] results page -> {write_results_page(all_artefacts, root, Path(args.docs))}")
+            print(f"[release] results page -> {write_results_page(plan, root, Path(args.docs))}")
     for f in failures:
         print(f"error: {f}", file=sys.stderr)
     return 1 if failures else 0

@@ -38,3 +38,7 @@ artefacts:
     title: "SoGuDiff with the deployment options (planner=sogudiff_deploy), neutral, on random_crowd and geometric"
     runs:
       - overrides: [planner=sogudiff_deploy, "suite=random_crowd,geometric"]
+  circle_crossing:
+    title: "The baselines out of their training distribution: CrowdNav's circle_crossing (5 pedestrians through the centre)"
+    runs:
+      - overrides: ["planner=orca,sfm,cadrl,lstm_rl,sarl,rgl", suite=circle_crossing]

@@ -1,0 +1,121 @@
+"""``python -m bench.release``: the plan is expanded as the sweepers expand it, a release resumes, and its
+manifest and results page state what is stored against what is planned."""
+
+from __future__ import annotations
+
+import textwrap
+
+import pytest
+import yaml
+
+from bench import release
+
+
+def _plan(tmp_path, text: str):
+    path = tmp_path / "plan.yaml"
+    path.write_text(textwrap.dedent(text))
+    return path
+
+
+def test_the_shipped_plan_lists_every_paper_artefact_with_its_episode_count():
+    plan = release.load_plan()
+    names = [a.name for a in plan]
+    assert names[0] == "table1"  # the headline first
+    assert {"table1", "table2", "table3", "table4", "fig4_pareto", "fig3_fig5_trajectories", "deploy"} <= set(names)
+    counts = {a.name: sum(j.episodes for r in a.runs for j in release.planned_jobs(r)) for a in plan
+              if a.name in ("table2", "table3", "fig4_pareto", "fig3_fig5_trajectories")}
+    # Table II: 17 style points x 500 geometric scenes; III: 6 x 500; Fig. 4: 8 prox points x 500 (prox 0 is
+    # Table I's row); Fig. 5 + Fig. 3: (17 + 7) styles x 10 seeds x 4 scenes
+    assert counts == {"table2": 8500, "table3": 3000, "fig4_pareto": 4000, "fig3_fig5_trajectories": 960}
+
+
+def test_planned_job_folders_are_the_ones_the_evaluator_writes():
+    (run,) = [a for a in release.load_plan() if a.name == "fig4_pareto"][0].runs
+    dirs = [j.dir for j in release.planned_jobs(run)]
+    assert dirs[0] == "planner.style.prox=-1.0,planner=sogudiff,suite=random_crowd"
+    table1 = release.planned_jobs(release.load_plan()[0].runs[0])
+    assert "planner=sogudiff" in [j.dir for j in table1] and all(j.episodes == 500 for j in table1)
+
+
+@pytest.mark.parametrize("text, message", [
+    ("artefacts: {}", "non-empty"),
+    ("artefacts:\n  a: {runs: [{overrides: [planner]}]}", "key=value"),
+    ("artefacts:\n  a: {runs: [{overrides: [planner=orca], dir: x/y}]}", "plain folder"),
+    ("artefacts:\n  a: {pool_with: [b], runs: [{overrides: [planner=orca]}]}", "listed before"),
+])
+def test_a_broken_plan_is_refused_with_what_is_wrong(tmp_path, text, message):
+    with pytest.raises(ValueError, match=message):
+        release.load_plan(_plan(tmp_path, text))
+
+
+def test_unknown_artefact_names_are_refused(capsys):
+    assert release.main(["--only", "table9", "--list"]) == 2
+    assert "table9" in capsys.readouterr().err
+
+
+def test_a_release_runs_resumes_and_writes_its_manifest_and_page(tmp_path):
+    plan = _plan(tmp_path, """
+        artefacts:
+          tiny:
+            title: two planners on two scenes
+            runs:
+              - overrides: ["planner=orca,straight", suite=random_crowd, suite.stop=2]
+          pooled:
+            title: pooled with tiny
+            pool_with: [tiny]
+            runs:
+              - dir: part
+                overrides: [planner=orca, suite=random_crowd, suite.start=2, suite.stop=3]
+    """)
+    root, page = tmp_path / "ref", tmp_path / "docs" / "results.md"
+    args = ["--plan", str(plan), "--root", str(root), "--docs", str(page)]
+    assert release.main(args + ["--only", "tiny"]) == 0
+    manifest = yaml.safe_load((root / "tiny" / "MANIFEST.yaml").read_text())
+    assert (manifest["status"], manifest["episodes"], manifest["planned_episodes"]) == ("complete", 4, 4)
+    orca = "planner=orca,suite.stop=2,suite=random_crowd"  # the folder the evaluator named by its overrides
+    assert set(manifest["jobs"]) == {orca, orca.replace("orca", "straight")}
+    assert manifest["jobs"][orca]["episodes"] == 2 and manifest["jobs"][orca]["commits"]
+    assert (root / "tiny" / orca / "episodes.parquet").exists()
+    assert len(manifest["sessions"]) == 1 and manifest["sessions"][0]["machine"]["cores"] >= 1
+    text = page.read_text()
+    assert "| tiny | complete | 4 / 4 |" in text and "| pooled | not generated | 0 / 0 |" in text
+    assert "Not generated yet: `python -m bench.release --only pooled`" in text
+    # a rerun resumes: nothing new is computed, the sessions accumulate
+    assert release.main(args) == 0
+    manifest = yaml.safe_load((root / "tiny" / "MANIFEST.yaml").read_text())
+    assert manifest["episodes"] == 4 and len(manifest["sessions"]) == 2
+    pooled = yaml.safe_load((root / "pooled" / "MANIFEST.yaml").read_text())
+    assert (pooled["status"], pooled["episodes"], list(pooled["jobs"])) == (
+        "complete", 1, ["part/planner=orca,suite.start=2,suite.stop=3,suite=random_crowd"])
+    assert (root / "pooled" / "report" / "figures" / "pareto_pooled_random_crowd.png").exists()
+
+
+def test_a_partial_artefact_says_so(tmp_path):
+    plan = _plan(tmp_path, """
+        artefacts:
+          tiny:
+            runs:
+              - overrides: [planner=straight, suite=random_crowd, suite.stop=3]
+    """)
+    root = tmp_path / "ref"
+    assert release.main(["--plan", str(plan), "--root", str(root), "--docs", ""]) == 0
+    # another planner added to the run: the stored job is kept, the plan grows, the manifest says partial
+    plan.write_text(plan.read_text().replace("planner=straight,", '"planner=straight,orca",'))
+    artefact = release.load_plan(plan)[0]
+    release.write_manifest(artefact, root, release.REPO_ROOT, {r.dir: release.planned_jobs(r) for r in artefact.runs})
+    manifest = yaml.safe_load((root / "tiny" / "MANIFEST.yaml").read_text())
+    assert (manifest["status"], manifest["episodes"], manifest["planned_episodes"]) == ("partial", 3, 6)
+    assert manifest["jobs"]["planner=orca,suite.stop=3,suite=random_crowd"]["episodes"] == 0
+    from bench.release_docs import write_results_page
+
+    text = write_results_page([artefact], root, tmp_path / "results.md", n_boot=200).read_text()
+    assert "| tiny | partial | 3 / 6 |" in text and "will move as the rest is run" in text
+
+
+def test_a_second_release_on_the_same_root_is_refused(tmp_path):
+    with release.ReleaseLock(tmp_path):
+        with pytest.raises(RuntimeError, match="another release"):
+            with release.ReleaseLock(tmp_path):
+                pass
+    with release.ReleaseLock(tmp_path):  # released on exit
+        pass
