@@ -49,6 +49,7 @@ class Artefact:
     title: str
     runs: list[Run]
     pool_with: list[str] = field(default_factory=list)
+    readme_table: list[dict] = field(default_factory=list)
 
 
 @dataclass
@@ -84,7 +85,10 @@ def load_plan(path: Optional[Path] = None) -> list[Artefact]:
         unknown = [p for p in pool if p not in {a.name for a in out}]
         if unknown:
             raise ValueError(f"{path}: {name}.pool_with names {unknown}, which are not artefacts listed before it")
-        out.append(Artefact(str(name), str(spec.get("title", name)), runs, pool))
+        table = list(spec.get("readme_table", []) or [])
+        if not all(isinstance(r, dict) and {"label", "name"} <= set(r) for r in table):
+            raise ValueError(f"{path}: {name}.readme_table rows need 'label' (the rows' planner_label) and 'name'")
+        out.append(Artefact(str(name), str(spec.get("title", name)), runs, pool, table))
     return out
 
 
@@ -302,6 +306,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                         help="rewrite the manifests, reports and docs/results.md from the stored rows; run nothing")
     parser.add_argument("--docs", default="docs/results.md", help="the generated results page (default "
                         "docs/results.md; '' to skip it)")
+    parser.add_argument("--readme", default="README.md", help="the README whose generated tables are rebuilt "
+                        "(default README.md; '' to skip it)")
     args = parser.parse_args(argv)
     root = Path(args.root).resolve()
     repo = REPO_ROOT
@@ -340,6 +346,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
             from bench.release_docs import write_results_page
 
             print(f"[release] results page -> {write_results_page(plan, root, Path(args.docs))}")
+        if args.readme:
+            from bench.release_docs import update_readme
+
+            print(f"[release] README tables -> {update_readme(plan, root, Path(args.readme))}")
     for f in failures:
         print(f"error: {f}", file=sys.stderr)
     return 1 if failures else 0

@@ -86,6 +86,52 @@ def artefact_section(artefact: Artefact, root: Path, docs_dir: Path, n_boot: int
     return "\n".join(lines)
 
 
+def readme_block(artefact: Artefact, root: Path, base: Path) -> str:
+    """The README's table of an artefact with a ``readme_table``: SR/TR/CR/ER, TTG, PL, MeanD, PSI per listed
+    planner label (means over the stored rows), beside the paper's row; a label without stored rows is
+    left out and named in a line under the table."""
+    from bench.metrics import aggregate
+
+    df = report.load_results(root / artefact.name)
+    agg = aggregate(df, ["planner_label"], n_boot=1).set_index("planner_label")  # means; intervals: results page
+    lines = ["| planner | SR/TR/CR/ER (%) | TTG (s) | PL (m) | MeanD (m) | PSI (%) | paper SR/TR/CR, TTG, PL, MeanD, "
+             "PSI |", "|---|---|---|---|---|---|---|"]
+    missing = []
+    for row in artefact.readme_table:
+        if row["label"] not in agg.index:
+            missing.append(row["name"])
+            continue
+        a = agg.loc[row["label"]]
+        rates = "/".join(f"{a[m]:.1f}" for m in ("sr", "tr", "cr", "er"))
+        lines.append(f"| {row['name']} | {rates} | {a['ttg']:.2f} | {a['pl']:.2f} | {a['mean_d']:.2f} | "
+                     f"{a['psi']:.2f} | {row.get('paper', '-')} |")
+    manifest = read_manifest(root / artefact.name) or {}
+    lines += ["", f"{len(df):,} episodes, {manifest.get('status', 'not generated')} "
+              f"([manifest]({_rel(root / artefact.name / MANIFEST, base)}))."]
+    if missing:
+        lines.append(f"No stored rows yet: {', '.join(missing)}.")
+    return "\n".join(lines)
+
+
+README_BEGIN = "<!-- bench.release {name}: generated from the canonical set, do not edit -->"
+README_END = "<!-- end bench.release {name} -->"
+
+
+def update_readme(artefacts: list[Artefact], root: Path, readme: Path) -> Path:
+    """Replace each generated block of the README (between its two marker lines) with the artefact's table; a
+    README without the markers of an artefact is left as it is for that artefact."""
+    text = Path(readme).read_text()
+    for a in artefacts:
+        begin, end = README_BEGIN.format(name=a.name), README_END.format(name=a.name)
+        if not a.readme_table or begin not in text or end not in text or not read_manifest(root / a.name):
+            continue
+        head, rest = text.split(begin, 1)
+        _, tail = rest.split(end, 1)
+        text = f"{head}{begin}\n{readme_block(a, root, Path(readme).resolve().parent)}\n{end}{tail}"
+    Path(readme).write_text(text)
+    return Path(readme)
+
+
 def write_results_page(artefacts: list[Artefact], root: Path, path: Path, n_boot: int = 10000) -> Path:
     """Write the page for every artefact of the plan (those not generated yet are listed as such)."""
     path = Path(path).resolve()

@@ -9,6 +9,19 @@ artefacts:
     title: "Table I: every planner on the 500 random_crowd scenes"
     runs:
       - overrides: [experiment=table1]
+    # The README's Table I: one line per planner label of the stored rows, beside the paper's numbers
+    readme_table:
+      - {label: sogudiff (neutral), name: "**SoGuDiff** (neutral, shipped default checkpoint)", paper: "99/1/0, 10.22, 9.59, 3.50, 6.73"}
+      - {label: sfm, name: SFM, paper: "84/1/15, 11.12, 9.27, 3.49, 11.25"}
+      - {label: orca, name: ORCA, paper: "98/0/2, 10.75, 9.30, 3.50, 11.28"}
+      - {label: cadrl, name: "CADRL (value network, shipped checkpoint)", paper: "97/2/1, 11.17, 10.12, 3.66, 4.78"}
+      - {label: lstm_rl, name: LSTM-RL, paper: "94/3/3, 11.56, 10.81, 3.67, 5.20"}
+      - {label: sarl, name: SARL, paper: "96/2/2, 11.40, 10.32, 3.71, 5.95"}
+      - {label: rgl, name: RGL, paper: "92/6/2, 11.25, 10.24, 3.65, 7.13"}
+      - {label: sicnav, name: "SICNav (original: robot in every pedestrian's ORCA problem)", paper: "96/0/4, 10.31, 9.67, 3.44, 12.56"}
+      - {label: sicnav (non-reactive lower level), name: "SICNav, non-reactive lower level", paper: "(same row)"}
+      - {label: sicnav_np, name: "SICNav-np (goal = position + 2 s x velocity)", paper: "-"}
+      - {label: mpc_cvmm, name: "MPC-CVMM (constant-velocity pedestrians)", paper: "-"}
   fig3_fig5_trajectories:
     title: "Fig. 3 and Fig. 5: closed-loop trajectories over 10 seeds on four geometric scenes"
     runs:

@@ -119,3 +119,30 @@ def test_a_second_release_on_the_same_root_is_refused(tmp_path):
                 pass
     with release.ReleaseLock(tmp_path):  # released on exit
         pass
+
+
+def test_the_readme_block_is_rebuilt_from_the_stored_rows(tmp_path):
+    plan = _plan(tmp_path, """
+        artefacts:
+          tiny:
+            runs:
+              - overrides: ["planner=orca,straight", suite=random_crowd, suite.stop=2]
+            readme_table:
+              - {label: orca, name: ORCA, paper: "98/0/2"}
+              - {label: nobody, name: Missing planner}
+    """)
+    root = tmp_path / "ref"
+    readme = tmp_path / "README.md"
+    readme.write_text("intro\n<!-- bench.release tiny: generated from the canonical set, do not edit -->\nold table\n"
+                      "<!-- end bench.release tiny -->\noutro\n")
+    assert release.main(["--plan", str(plan), "--root", str(root), "--docs", "", "--readme", str(readme)]) == 0
+    text = readme.read_text()
+    from bench.metrics import aggregate
+    from bench.report import load_results
+
+    orca = aggregate(load_results(root / "tiny"), ["planner_label"], n_boot=1).set_index("planner_label").loc["orca"]
+    assert text.startswith("intro\n") and text.endswith("<!-- end bench.release tiny -->\noutro\n")
+    assert "old table" not in text
+    assert f"| ORCA | {orca['sr']:.1f}/{orca['tr']:.1f}/{orca['cr']:.1f}/{orca['er']:.1f} | {orca['ttg']:.2f} |" in text
+    assert "| 98/0/2 |" in text and "No stored rows yet: Missing planner." in text
+    assert "[manifest](ref/tiny/MANIFEST.yaml)" in text
