@@ -45,6 +45,8 @@ CUTOFF_HORIZON = 1.5  #: length of a pedestrian's forward corridor, in seconds o
 CUTOFF_MIN_SPEED = 1e-3  #: only pedestrians faster than this have a corridor [m/s] (PCR)
 GROUP_MAX_SPEED_DIFF = 0.67  #: co-motion gate ||v_i - v_j|| <= 0.67 m/s (GSR; = 1.34 / 2)
 GROUP_MIN_TOGETHER = 0.5  #: a pair is a group if together on more than this fraction of steps (GSR)
+GOAL_NEAR = 1.0  #: a robot this close to its goal [m] ... (goal circling)
+GOAL_LINGER = 4.0  #: ... whose episode goes on for longer than this [s] has circled or lingered there
 
 #: Keys of :func:`episode_metrics`, in order.
 METRIC_COLUMNS = [
@@ -52,6 +54,10 @@ METRIC_COLUMNS = [
     "ttg", "pl", "mean_d", "psi", "psb", "tcr", "pcr", "gsr",
     "latency_median_ms", "latency_p95_ms", "num_steps",
 ]
+
+#: Per-episode diagnostics written beside :data:`METRIC_COLUMNS`; optional in a results file (rows stored before a
+#: diagnostic existed lack it, and aggregate to NaN).
+DIAGNOSTIC_COLUMNS = ["goal_circling"]
 
 #: Aggregated metric -> (episode column, scale, only over successful episodes).
 AGGREGATE_METRICS = {
@@ -72,6 +78,7 @@ AGGREGATE_METRICS = {
     "latency_median_ms": ("latency_median_ms", 1.0, False),
     "latency_p95_ms": ("latency_p95_ms", 1.0, False),
     "num_steps": ("num_steps", 1.0, False),
+    "circ": ("goal_circling", 100.0, False),
 }
 #: Outcome rates: over every episode, errors included (SR + TR + CR + ER = 100 %).
 OUTCOME_METRICS = ("sr", "tr", "cr", "er", "cr_agent", "cr_map")
@@ -359,6 +366,21 @@ def group_split_rate(log: EpisodeLog) -> float:
 
 
 # --- runtime ---------------------------------------------------------------------------------
+def goal_circling(log: EpisodeLog) -> float:
+    """Goal circling: 1 when the robot came within ``GOAL_NEAR`` = 1 m of its goal and the episode then went on
+    for more than ``GOAL_LINGER`` = 4 s, else 0.
+
+    With t1 = min{t : ||p_t - g|| <= 1 m} over the states t = 0..T, the flag is 1[(T - t1) dt > 4 s].  A robot
+    that arrives from 1 m away at walking speed needs well under 4 s; one that keeps a detour or circles the
+    goal after the pedestrian that justified it has passed does not arrive in time, whether the episode then
+    ends in a late success, a timeout or a collision.
+    """
+    _check_log(log)
+    pos = np.asarray(log.robot_states, dtype=np.float64)[:, :2]
+    near = np.flatnonzero(np.hypot(*(pos - np.asarray(log.goal, dtype=np.float64)[None, :]).T) <= GOAL_NEAR)
+    return float(near.size > 0 and (log.num_steps - int(near[0])) * log.dt > GOAL_LINGER + 1e-9)
+
+
 def planner_latency(log: EpisodeLog) -> tuple[float, float]:
     """Median and 95th percentile of the per-step planner latency, in milliseconds.
 
@@ -384,7 +406,7 @@ def _sorted_percentile(x: np.ndarray, q: float) -> float:
 
 
 def episode_metrics(log: EpisodeLog) -> dict[str, float]:
-    """All per-episode metrics as a flat dict with the keys of :data:`METRIC_COLUMNS`.
+    """All per-episode metrics as a flat dict with the keys of :data:`METRIC_COLUMNS` and :data:`DIAGNOSTIC_COLUMNS`.
 
     Same values as calling each metric function on ``log`` (up to summation order):
     the log is validated once and the six social metrics come from one compiled
@@ -404,8 +426,9 @@ def episode_metrics(log: EpisodeLog) -> dict[str, float]:
         ttg=float(log.num_steps * log.dt) if success else float("nan"),
         pl=_path_length(log) if success else float("nan"),
         **dict(zip(("mean_d", "psi", "psb", "tcr", "pcr", "gsr"), social)),
-        latency_median_ms=latency_median, latency_p95_ms=latency_p95, num_steps=float(log.num_steps))
-    return {k: out[k] for k in METRIC_COLUMNS}
+        latency_median_ms=latency_median, latency_p95_ms=latency_p95, num_steps=float(log.num_steps),
+        goal_circling=goal_circling(log))
+    return {k: out[k] for k in METRIC_COLUMNS + DIAGNOSTIC_COLUMNS}
 
 
 # --- aggregation -----------------------------------------------------------------------------
@@ -496,7 +519,7 @@ def aggregate(df: pd.DataFrame, by: Sequence[str], n_boot: int = 10000, seed: in
     values = np.empty((len(df), len(names)))
     success = df["success"].to_numpy(dtype=np.float64)
     for k, (col, scale, success_only) in enumerate(AGGREGATE_METRICS.values()):
-        v = df[col].to_numpy(dtype=np.float64) * scale
+        v = (df[col].to_numpy(dtype=np.float64) if col in df.columns else np.full(len(df), np.nan)) * scale
         if success_only:
             v = np.where(success == 1.0, v, np.nan)
         values[:, k] = v

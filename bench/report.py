@@ -27,11 +27,12 @@ from typing import Iterable, Optional, Sequence
 import numpy as np
 import pandas as pd
 
-from bench.metrics import AGGREGATE_METRICS, METRIC_COLUMNS, SOCIAL_METRICS, aggregate
+from bench.metrics import AGGREGATE_METRICS, DIAGNOSTIC_COLUMNS, METRIC_COLUMNS, SOCIAL_METRICS, aggregate
 from bench.store import REQUIRED_COLUMNS, STYLE_COLUMNS, read_job  # noqa: F401 (REQUIRED_COLUMNS re-exported)
 #: Columns a results file must have (the schema is bench.store's); the optional ones are filled in when missing:
 #: OPTIONAL_COLUMNS maps each optional column of bench.store.EPISODE_COLUMNS to its default.
-OPTIONAL_COLUMNS = {"category": "", **{c: np.nan for c in STYLE_COLUMNS}, "error_message": "", "git_commit": "",
+OPTIONAL_COLUMNS = {"category": "", **{c: np.nan for c in STYLE_COLUMNS}, **{c: np.nan for c in DIAGNOSTIC_COLUMNS},
+                    "error_message": "", "git_commit": "",
                     "job_dir": "", "faults": 0, "fault_message": ""}
 DUPLICATE_KEY = ["config_hash", "suite", "index", "seed"]
 
@@ -43,6 +44,7 @@ METRIC_DISPLAY = {
     "psi": ("PSI (%)", 2), "psb": ("PSB", 3), "tcr": ("TCR (%)", 2), "pcr": ("PCR (%)", 2), "gsr": ("GSR (%)", 2),
     "latency_median_ms": ("Latency med. (ms)", 1), "latency_p95_ms": ("Latency p95 (ms)", 1),
     "num_steps": ("Steps", 1),
+    "circ": ("Circ. (%)", 1),
 }
 KEY_DISPLAY = {"planner_label": "Planner", "planner": "Planner", "suite": "Suite", "category": "Category",
                "style_prox": "prox", "style_pass": "pass", "style_yield": "yield", "style_group": "group"}
@@ -51,7 +53,7 @@ BEST_DIRECTION = {"sr": "max", "tr": "min", "cr": "min", "er": "min", "ttg": "mi
                   "psi": "min"}
 
 COMPARISON_METRICS = ["sr", "tr", "cr", "er", "ttg", "pl", "mean_d", "psi"]
-STYLE_METRICS = ["sr", "tr", "cr", "er", "mean_d", "psb", "tcr", "pcr", "gsr"]
+STYLE_METRICS = ["sr", "tr", "cr", "er", "mean_d", "psb", "tcr", "pcr", "gsr", "circ"]
 CATEGORY_METRICS = ["sr", "cr", "er", "ttg", "mean_d", "psi", "psb", "tcr", "pcr", "gsr"]
 
 
@@ -89,7 +91,7 @@ def load_results(root) -> pd.DataFrame:
     if not frames:
         raise ValueError(f"every episodes.parquet under {str(root)!r} is empty")
     df = pd.concat(frames, ignore_index=True)
-    for col in STYLE_COLUMNS + METRIC_COLUMNS + ["faults"]:
+    for col in STYLE_COLUMNS + METRIC_COLUMNS + DIAGNOSTIC_COLUMNS + ["faults"]:
         df[col] = pd.to_numeric(df[col], errors="coerce").astype(np.float64)
     dup = df.duplicated(subset=DUPLICATE_KEY, keep="first")
     if dup.any():

@@ -70,7 +70,7 @@ from typing import Iterable, Optional
 import numpy as np
 import pandas as pd
 
-from bench.metrics import METRIC_COLUMNS
+from bench.metrics import DIAGNOSTIC_COLUMNS, METRIC_COLUMNS
 from envs.types import Outcome
 
 STORE_VERSION = 1
@@ -85,6 +85,7 @@ EPISODE_COLUMNS: dict[str, str] = {
     **{c: "number" for c in STYLE_COLUMNS},  # NaN for planners without a style
     "outcome": "str",  # an envs.types.Outcome value
     **{c: "number" for c in METRIC_COLUMNS},  # 0/1 flags are floats too
+    **{c: "number" for c in DIAGNOSTIC_COLUMNS},  # optional: absent from rows stored before they existed
     "error_message": "str", "git_commit": "str", "job_dir": "str",
     "faults": "number",  # steps in which the planner swallowed an exception of its own
     "fault_message": "str",  # the first such exception, "" if none

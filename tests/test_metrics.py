@@ -237,7 +237,7 @@ def test_outcome_flags_and_episode_metrics_keys():
     flags = M.outcome_flags(make_log(pos, th, v, outcome=Outcome.COLLISION))
     assert flags["collision"] and flags["collision_agent"] and not flags["collision_map"]
     m = M.episode_metrics(make_log(pos, th, v, outcome=Outcome.TIMEOUT, peds=[ped((3.0, 1.0), (0, 0), 10)]))
-    assert list(m) == M.METRIC_COLUMNS
+    assert list(m) == M.METRIC_COLUMNS + M.DIAGNOSTIC_COLUMNS
     assert m["timeout"] == 1.0 and m["success"] == 0.0 and m["num_steps"] == 10.0
     assert all(isinstance(x, float) for x in m.values())
 
@@ -570,3 +570,37 @@ def test_simulated_edge_cases_agree(peds, groups):
         assert math.isnan(m["mean_d"]) and m["psi"] == 0.0
     else:
         assert np.isfinite(m["mean_d"])
+
+
+def _circling_log(path, outcome):
+    """A robot log along ``path`` (T+1, 2) whose goal is (10, 0)."""
+    log = make_log(path, 0.0, 1.0, outcome=outcome)
+    log.goal = np.array([10.0, 0.0])
+    return log
+
+
+@pytest.mark.parametrize("steps_after, outcome, expected", [
+    (16, Outcome.SUCCESS, 0.0),   # 16 x 0.25 = 4.0 s after first coming within 1 m: not more than 4 s
+    (17, Outcome.SUCCESS, 1.0),   # 4.25 s: a late arrival counts
+    (30, Outcome.TIMEOUT, 1.0),   # lingering until the time limit
+    (5, Outcome.COLLISION, 0.0),  # the episode ended 1.25 s later
+])
+def test_goal_circling_counts_episodes_that_linger_near_the_goal(steps_after, outcome, expected):
+    approach = linear((0.0, 0.0), (4.0, 0.0), 9)[:, :]  # x = 0, 1, ..., 9 at dt = 0.25: (9, 0) is 1 m from the goal
+    approach[:, 0] = np.arange(10.0)
+    angles = np.linspace(0.0, 2 * np.pi, steps_after + 1)[1:]
+    circle = np.column_stack([10.0 - 0.9 * np.cos(angles), 0.9 * np.sin(angles)])  # 0.9 m around the goal
+    log = _circling_log(np.vstack([approach, circle]), outcome)
+    assert log.num_steps - 9 == steps_after
+    assert M.goal_circling(log) == expected
+    assert M.episode_metrics(log)["goal_circling"] == expected
+
+
+def test_goal_circling_is_zero_far_from_the_goal_and_aggregates_in_percent():
+    far = _circling_log(linear((0.0, 0.0), (0.5, 0.0), 40), Outcome.TIMEOUT)  # ends at x = 5, 5 m short
+    assert M.goal_circling(far) == 0.0
+    df = pd.DataFrame([{**M.episode_metrics(far), "planner": "p"}, {**M.episode_metrics(far), "planner": "p"}])
+    df.loc[1, "goal_circling"] = 1.0
+    assert M.aggregate(df, ["planner"], n_boot=50)["circ"].iloc[0] == 50.0
+    # rows stored before the diagnostic existed: the column is absent and the rate is NaN, not 0
+    assert np.isnan(M.aggregate(df.drop(columns="goal_circling"), ["planner"], n_boot=50)["circ"].iloc[0])

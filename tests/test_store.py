@@ -11,7 +11,7 @@ import pandas as pd
 import pytest
 
 from bench import store as S
-from bench.metrics import METRIC_COLUMNS
+from bench.metrics import DIAGNOSTIC_COLUMNS, METRIC_COLUMNS
 
 REPO = Path(__file__).resolve().parent.parent
 HASH = "0123456789ab"
@@ -23,7 +23,7 @@ def rows(n=3, chash=HASH, **over) -> pd.DataFrame:
         "suite": "random_crowd", "index": np.arange(n), "seed": 0, "category": "random",
         "planner": "straight", "planner_label": "straight", "config_hash": chash,
         **{c: np.nan for c in S.STYLE_COLUMNS}, "outcome": "success",
-        **{c: 0.0 for c in METRIC_COLUMNS}, "error_message": "", "faults": 0, "fault_message": "",
+        **{c: 0.0 for c in METRIC_COLUMNS + DIAGNOSTIC_COLUMNS}, "error_message": "", "faults": 0, "fault_message": "",
         "git_commit": "abc123", "job_dir": "", "info_plan_ms": 1.5,
     })
     for k, v in over.items():
