@@ -181,13 +181,20 @@ class ReleaseLock:
     def __init__(self, root: Path):
         self.path = root / ".release.lock"
 
+    def holder(self) -> Optional[int]:
+        """The pid of the live release holding the lock, None when there is none (a dead holder's lock is stale)."""
+        try:
+            pid = self.path.read_text().strip()
+        except OSError:
+            return None
+        return int(pid) if pid.isdigit() and int(pid) != os.getpid() and _alive(int(pid)) else None
+
     def __enter__(self):
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        if self.path.exists():
-            pid = self.path.read_text().strip()
-            if pid.isdigit() and _alive(int(pid)):
-                raise RuntimeError(f"another release (pid {pid}) is writing {self.path.parent}; wait for it or "
-                                   f"stop it (its stored episodes are kept)")
+        pid = self.holder()
+        if pid:
+            raise RuntimeError(f"another release (pid {pid}) is writing {self.path.parent}; wait for it or "
+                               f"stop it (its stored episodes are kept)")
         self.path.write_text(str(os.getpid()))
         return self
 
@@ -321,38 +328,54 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     if args.list:
         print_plan(artefacts, jobs, root)
         return 0
+    if args.docs_only:
+        holder = ReleaseLock(root).holder()
+        if holder:
+            print(f"[release] a release (pid {holder}) is writing {root}: its manifests and reports are left to it; "
+                  f"only the results page and the README are rebuilt")
+        else:
+            for artefact in artefacts:
+                _finish_artefact(artefact, root, repo, jobs[artefact.name], None)
+        _write_pages(plan, root, args)
+        return 0
     failures = []
     with ReleaseLock(root):
         for artefact in artefacts:
-            session = None
-            if not args.docs_only:
-                started = datetime.now(timezone.utc).isoformat(timespec="seconds")
-                try:
-                    wall = run_artefact(artefact, root)
-                except RuntimeError as exc:
-                    failures.append(str(exc))
-                    wall = None
-                from bench.evaluate import git_commit
+            started = datetime.now(timezone.utc).isoformat(timespec="seconds")
+            try:
+                wall = run_artefact(artefact, root)
+            except RuntimeError as exc:
+                failures.append(str(exc))
+                wall = None
+            from bench.evaluate import git_commit
 
-                session = {"started": started, "commit": git_commit(), "machine": machine(),
-                           "wall_time_s": round(wall, 1) if wall is not None else None}
-                if wall is None:
-                    session["failed"] = True
-            manifest = write_manifest(artefact, root, repo, jobs[artefact.name], session)
-            print(f"[release] {artefact.name}: {manifest['episodes']}/{manifest['planned_episodes']} episodes "
-                  f"({manifest['status']}) -> {root / artefact.name / MANIFEST}")
-            write_artefact_report(artefact, root)
-        if args.docs:
-            from bench.release_docs import write_results_page
-
-            print(f"[release] results page -> {write_results_page(plan, root, Path(args.docs))}")
-        if args.readme:
-            from bench.release_docs import update_readme
-
-            print(f"[release] README tables -> {update_readme(plan, root, Path(args.readme))}")
+            session = {"started": started, "commit": git_commit(), "machine": machine(),
+                       "wall_time_s": round(wall, 1) if wall is not None else None}
+            if wall is None:
+                session["failed"] = True
+            _finish_artefact(artefact, root, repo, jobs[artefact.name], session)
+        _write_pages(plan, root, args)
     for f in failures:
         print(f"error: {f}", file=sys.stderr)
     return 1 if failures else 0
+
+
+def _finish_artefact(artefact: Artefact, root: Path, repo: Path, jobs: dict, session: Optional[dict]) -> None:
+    manifest = write_manifest(artefact, root, repo, jobs, session)
+    print(f"[release] {artefact.name}: {manifest['episodes']}/{manifest['planned_episodes']} episodes "
+          f"({manifest['status']}) -> {root / artefact.name / MANIFEST}")
+    write_artefact_report(artefact, root)
+
+
+def _write_pages(plan: list[Artefact], root: Path, args) -> None:
+    if args.docs:
+        from bench.release_docs import write_results_page
+
+        print(f"[release] results page -> {write_results_page(plan, root, Path(args.docs))}")
+    if args.readme:
+        from bench.release_docs import update_readme
+
+        print(f"[release] README tables -> {update_readme(plan, root, Path(args.readme))}")
 
 
 def write_artefact_report(artefact: Artefact, root: Path) -> None:

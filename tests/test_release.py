@@ -112,13 +112,29 @@ def test_a_partial_artefact_says_so(tmp_path):
     assert "| tiny | partial | 3 / 6 |" in text and "will move as the rest is run" in text
 
 
-def test_a_second_release_on_the_same_root_is_refused(tmp_path):
+def test_a_second_release_on_the_same_root_is_refused_and_docs_only_leaves_its_files(tmp_path, capsys):
+    import os
+
+    lock = tmp_path / ".release.lock"
+    lock.write_text(str(os.getppid()))  # a live process other than this one holds the root
+    with pytest.raises(RuntimeError, match="another release"):
+        with release.ReleaseLock(tmp_path):
+            pass
+    plan = _plan(tmp_path, """
+        artefacts:
+          tiny:
+            runs:
+              - overrides: [planner=straight, suite=random_crowd, suite.stop=1]
+    """)
+    page = tmp_path / "results.md"
+    assert release.main(["--plan", str(plan), "--root", str(tmp_path), "--docs-only", "--docs", str(page),
+                         "--readme", ""]) == 0
+    assert "only the results page and the README are rebuilt" in capsys.readouterr().out
+    assert page.exists() and not (tmp_path / "tiny" / "MANIFEST.yaml").exists()
+    lock.write_text("999999999")  # a holder that is gone: the lock is stale
     with release.ReleaseLock(tmp_path):
-        with pytest.raises(RuntimeError, match="another release"):
-            with release.ReleaseLock(tmp_path):
-                pass
-    with release.ReleaseLock(tmp_path):  # released on exit
-        pass
+        assert lock.read_text() == str(os.getpid())
+    assert not lock.exists()
 
 
 def test_the_readme_block_is_rebuilt_from_the_stored_rows(tmp_path):
