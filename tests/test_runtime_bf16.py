@@ -63,7 +63,7 @@ def test_bf16_samples_follow_the_float32_ones_and_each_model_uses_its_own_weight
     cond = _cond(5)
     style = np.tile(np.array([0.5, 0.0, 0.0, 0.0], np.float32), (5, 1))
     out = {}
-    for name in ("default", "ygenc"):
+    for name in ("default", "pass"):
         ck = str(CHECKPOINTS / f"sogudiff_{name}.pt")
         h = GuidedSampler(ck, backend="bf16", threads=1).sample(cond, style, seed=7)
         f = GuidedSampler(ck, backend="fused").sample(cond, style, seed=7)
@@ -72,6 +72,6 @@ def test_bf16_samples_follow_the_float32_ones_and_each_model_uses_its_own_weight
         assert np.all(np.isfinite(h))
         assert np.median(err) < 0.02 and np.quantile(err, 0.95) < 0.25, (np.median(err), np.quantile(err, 0.95))
         out[name] = (h, f)
-    own = np.median(np.linalg.norm(out["ygenc"][0] - out["ygenc"][1], axis=-1))
-    other = np.median(np.linalg.norm(out["ygenc"][0] - out["default"][1], axis=-1))
+    own = np.median(np.linalg.norm(out["pass"][0] - out["pass"][1], axis=-1))
+    other = np.median(np.linalg.norm(out["pass"][0] - out["default"][1], axis=-1))
     assert own < 0.6 * other, (own, other)

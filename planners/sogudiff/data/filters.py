@@ -10,9 +10,9 @@ Why: per-axis guidance (eq. (2)) applies the delta between the styled and the st
 prediction at w = 5, so whatever else the expert's styled plans systematically do is amplified
 with the style.  On the 3,000 ``training_encounters`` scenes of the pass supplement the expert
 realises pass = +-1 with plans 0.13 m slower than neutral on average (0.88 vs 1.08 m over 1.6 s);
-a model trained on them steers the passing side but stalls (``sogudiff_allenc.pt``).  Keeping the
-styled plans that pass on the requested side *without* slowing down keeps 63 % of them at
-``max_loss = 0.1`` and widens their lateral separation (final lateral offset +0.18 / -0.21 m at
+a model trained on them steers the passing side but stalls (the superseded ``allenc`` checkpoint,
+docs/decisions.md).  Keeping the styled plans that pass on the requested side *without* slowing down
+keeps 63 % of them at ``max_loss = 0.1`` and widens their lateral separation (final lateral offset +0.18 / -0.21 m at
 pass -1 / +1, against +0.15 / -0.17 m before).  Axes whose style means slowing down (yield) should
 not be filtered this way: ``--axes`` limits the filter to the styled demonstrations of the named
 axes (e.g. ``--axes prox``: the expert often realises prox = +1 by standing still, 0.23 m slower than

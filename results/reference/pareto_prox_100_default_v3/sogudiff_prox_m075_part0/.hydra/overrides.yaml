@@ -1,9 +1,0 @@
-- name=pareto_v3
-- suite=random_crowd
-- suite.stop=100
-- suite.parts=2
-- suite.part=0
-- +variant=sogudiff_prox_m075
-- ++planner.threads=1
-- run.progress=False
-- run.report=False

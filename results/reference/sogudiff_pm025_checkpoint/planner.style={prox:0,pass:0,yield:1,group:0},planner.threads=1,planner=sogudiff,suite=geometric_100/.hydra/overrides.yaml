@@ -1,8 +1,0 @@
-- name=pm_ckpts
-- suite=geometric_100
-- planner=sogudiff
-- planner.checkpoint=outputs/sogudiff/union-w4-pm025/ema.pt
-- planner.threads=1
-- planner.style={prox:0,pass:0,yield:1,group:0}
-- run.progress=False
-- run.report=False

@@ -1,7 +1,0 @@
-- name=table1_default_v3
-- suite=random_crowd
-- planner=sogudiff
-- planner.threads=1
-- suite.parts=2
-- suite.part=0
-- run.progress=False

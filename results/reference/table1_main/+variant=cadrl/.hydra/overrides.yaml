@@ -1,2 +1,0 @@
-- +variant=cadrl
-- experiment=table1

@@ -1,2 +1,0 @@
-- +variant=lstm_rl
-- experiment=table1

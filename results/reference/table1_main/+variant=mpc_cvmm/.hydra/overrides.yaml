@@ -1,2 +1,0 @@
-- +variant=mpc_cvmm
-- experiment=table1

@@ -1,2 +1,0 @@
-- +variant=orca
-- experiment=table1

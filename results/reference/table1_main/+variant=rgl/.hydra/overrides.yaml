@@ -1,2 +1,0 @@
-- +variant=rgl
-- experiment=table1

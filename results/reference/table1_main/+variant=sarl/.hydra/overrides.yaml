@@ -1,2 +1,0 @@
-- +variant=sarl
-- experiment=table1

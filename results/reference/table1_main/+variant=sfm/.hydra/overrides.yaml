@@ -1,2 +1,0 @@
-- +variant=sfm
-- experiment=table1

@@ -1,2 +1,0 @@
-- +variant=sicnav
-- experiment=table1

@@ -1,2 +1,0 @@
-- +variant=sicnav_nonreactive
-- experiment=table1

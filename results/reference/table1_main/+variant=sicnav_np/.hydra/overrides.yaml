@@ -1,2 +1,0 @@
-- +variant=sicnav_np
-- experiment=table1

@@ -1,4 +1,0 @@
-- +variant=sogudiff
-- suite=random_crowd
-- name=table1
-- run.progress=false

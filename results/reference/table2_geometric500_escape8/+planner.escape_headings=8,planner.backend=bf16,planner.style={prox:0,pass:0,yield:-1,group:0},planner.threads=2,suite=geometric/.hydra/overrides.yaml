@@ -1,8 +1,0 @@
-- planner.style={prox:0,pass:0,yield:-1,group:0}
-- experiment=table2_single_axis
-- suite=geometric
-- name=table2_geometric500_escape8
-- planner.backend=bf16
-- planner.threads=2
-- +planner.escape_headings=8
-- run.progress=False

@@ -1,7 +1,0 @@
-- planner.style={prox:-1,pass:0,yield:0,group:1}
-- experiment=table3_composition
-- name=table3_composition_default_v3
-- planner.threads=1
-- suite.parts=2
-- suite.part=0
-- run.progress=False

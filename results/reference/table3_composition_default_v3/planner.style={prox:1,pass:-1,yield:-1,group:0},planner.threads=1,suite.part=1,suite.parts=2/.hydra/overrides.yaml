@@ -1,7 +1,0 @@
-- planner.style={prox:1,pass:-1,yield:-1,group:0}
-- experiment=table3_composition
-- name=table3_composition_default_v3
-- planner.threads=1
-- suite.parts=2
-- suite.part=1
-- run.progress=False

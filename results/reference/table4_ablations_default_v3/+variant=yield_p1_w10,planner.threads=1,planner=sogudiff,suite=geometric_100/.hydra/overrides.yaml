@@ -1,6 +1,0 @@
-- name=table4_default_v3
-- suite=geometric_100
-- planner=sogudiff
-- +variant=yield_p1_w10
-- planner.threads=1
-- run.progress=False

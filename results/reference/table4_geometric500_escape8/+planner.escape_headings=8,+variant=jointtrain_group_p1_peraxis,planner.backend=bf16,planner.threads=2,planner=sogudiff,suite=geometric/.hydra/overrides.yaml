@@ -1,8 +1,0 @@
-- name=table4_geometric500_escape8
-- suite=geometric
-- planner=sogudiff
-- +variant=jointtrain_group_p1_peraxis
-- planner.backend=bf16
-- planner.threads=2
-- +planner.escape_headings=8
-- run.progress=False
