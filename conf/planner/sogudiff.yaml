@@ -1,6 +1,6 @@
 # SoGuDiff (paper Sec. IV): guided diffusion sampling -> selector -> feasibility projection.
 _target_: planners.sogudiff.planner.SoGuDiffPlanner
-checkpoint: null            # null: the shipped default; a shipped name (pass, joint, ...: checkpoints/sogudiff_<name>.pt); or a path
+checkpoint: null            # null: the shipped default; a shipped name (pass, joint: checkpoints/sogudiff_<name>.pt); or a path
 style: {prox: 0.0, pass: 0.0, yield: 0.0, group: 0.0}
 style_weight: 5.0           # w (one value, or four per-axis values); normalised over the active axes
 scene_weight: 1.0           # w_s
