@@ -76,7 +76,7 @@ def _yaml_suite_argv(args: list[str]) -> list[str]:
     return out
 
 
-def _job_dirname(override_dirname: str) -> str:
+def job_dirname(override_dirname: str) -> str:
     """A path-safe job directory name from ``hydra.job.override_dirname``: each ``yaml:<path>`` value becomes
     ``yaml:<file stem>``, so that the folders of a scene file's path do not nest the job directory; every other
     override is kept exactly as it is (existing results folders are named by them).  A sweep's job sees its
@@ -90,11 +90,11 @@ def _job_dirname(override_dirname: str) -> str:
     return re.sub(r"yaml\\?:((?:\\.|[^,'\"\\])*)", stem, override_dirname)
 
 
-def _register_resolvers() -> None:
+def register_resolvers() -> None:
     """Register ``${job_dirname:...}`` (used by ``conf/evaluate.yaml``'s job directories) once per process;
     Hydra hands registered resolvers on to the processes of its launchers."""
     if not OmegaConf.has_resolver("job_dirname"):
-        OmegaConf.register_new_resolver("job_dirname", _job_dirname)
+        OmegaConf.register_new_resolver("job_dirname", job_dirname)
 
 
 def _index_value(suite_cfg, key: str, allowed: str):
@@ -352,7 +352,7 @@ def _hydra_main():
     import hydra
     from hydra.core.hydra_config import HydraConfig
 
-    _register_resolvers()
+    register_resolvers()
 
     @hydra.main(version_base="1.3", config_path="pkg://conf", config_name="evaluate")
     def app(cfg: DictConfig):

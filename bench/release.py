@@ -113,10 +113,10 @@ def planned_jobs(run: Run) -> list[PlannedJob]:
     from hydra.core.global_hydra import GlobalHydra
     from hydra.core.override_parser.overrides_parser import OverridesParser
 
-    from bench.evaluate import _job_dirname, _register_resolvers, suite_indices
+    from bench.evaluate import job_dirname, register_resolvers, suite_indices
     from hydra_plugins.sogudiff_bench_sweeper.union_sweeper import union_jobs
 
-    _register_resolvers()
+    register_resolvers()
     GlobalHydra.instance().clear()
     jobs, counts = [], {}
     try:
@@ -133,7 +133,7 @@ def planned_jobs(run: Run) -> list[PlannedJob]:
                     counts[key] = len(suite_indices(compose("evaluate", overrides=list(key)).suite)[1])
                 name = get_overrides_dirname(parser.parse_overrides(list(overrides)), list(naming.exclude_keys),
                                              item_sep=naming.item_sep, kv_sep=naming.kv_sep)
-                jobs.append(PlannedJob(_job_dirname(name), list(overrides), counts[key]))
+                jobs.append(PlannedJob(job_dirname(name), list(overrides), counts[key]))
     finally:
         GlobalHydra.instance().clear()
     return jobs

@@ -22,6 +22,10 @@ artefacts:
       - {label: sicnav (non-reactive lower level), name: "SICNav, non-reactive lower level", paper: "(same row)"}
       - {label: sicnav_np, name: "SICNav-np (goal = position + 2 s x velocity)", paper: "-"}
       - {label: mpc_cvmm, name: "MPC-CVMM (constant-velocity pedestrians)", paper: "-"}
+  circle_crossing:
+    title: "The baselines out of their training distribution: CrowdNav's circle_crossing (5 pedestrians through the centre)"
+    runs:
+      - overrides: ["planner=orca,sfm,cadrl,lstm_rl,sarl,rgl", suite=circle_crossing]
   fig3_fig5_trajectories:
     title: "Fig. 3 and Fig. 5: closed-loop trajectories over 10 seeds on four geometric scenes"
     runs:
@@ -51,7 +55,3 @@ artefacts:
     title: "SoGuDiff with the deployment options (planner=sogudiff_deploy), neutral, on random_crowd and geometric"
     runs:
       - overrides: [planner=sogudiff_deploy, "suite=random_crowd,geometric"]
-  circle_crossing:
-    title: "The baselines out of their training distribution: CrowdNav's circle_crossing (5 pedestrians through the centre)"
-    runs:
-      - overrides: ["planner=orca,sfm,cadrl,lstm_rl,sarl,rgl", suite=circle_crossing]

@@ -26,7 +26,7 @@ from hydra.core.global_hydra import GlobalHydra
 from hydra.core.override_parser.overrides_parser import OverridesParser
 from omegaconf import OmegaConf
 
-from bench.evaluate import _register_resolvers
+from bench.evaluate import register_resolvers
 from hydra_plugins.sogudiff_bench_sweeper.union_sweeper import union_jobs
 
 CONF = Path(__file__).resolve().parent.parent / "conf"
@@ -208,7 +208,7 @@ def composer():
     """compose(overrides) -> (planner choice, job config as a dict, planner YAML hash).  Jobs that share their
     config-group choices are composed once; their value overrides are then applied with the function Hydra's
     own composition applies them with (checked against a full compose below)."""
-    _register_resolvers()
+    register_resolvers()
     parser = OverridesParser.create()
     cache = {}
 

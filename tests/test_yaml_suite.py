@@ -14,7 +14,7 @@ import pandas as pd
 import pytest
 from omegaconf import OmegaConf
 
-from bench.evaluate import _job_dirname, _yaml_suite_argv, evaluate, suite_range
+from bench.evaluate import job_dirname, _yaml_suite_argv, evaluate, suite_range
 from envs.scenarios import dump_yaml_suite, get_scene, load_yaml_suite, yaml_suite
 
 REPO = Path(__file__).resolve().parent.parent
@@ -134,12 +134,12 @@ def test_suite_overrides_are_rewritten_to_suite_name():
 
 
 def test_job_dirname_uses_the_file_stem():
-    assert _job_dirname("planner=orca,suite.name=yaml:path/to/my_scenes.yaml") == (
+    assert job_dirname("planner=orca,suite.name=yaml:path/to/my_scenes.yaml") == (
         "planner=orca,suite.name=yaml:my_scenes")
-    assert _job_dirname("planner=orca,suite.name=yaml\\:/abs/two.yaml,suite.stop=2") == (
+    assert job_dirname("planner=orca,suite.name=yaml\\:/abs/two.yaml,suite.stop=2") == (
         "planner=orca,suite.name=yaml:two,suite.stop=2")
     kept = "planner.checkpoint=a/b.pt,planner.style={prox:0,pass:-1},planner=sogudiff,suite=geometric_100"
-    assert _job_dirname(kept) == kept and _job_dirname("") == ""
+    assert job_dirname(kept) == kept and job_dirname("") == ""
 
 
 def _evaluate_cli(*args, cwd) -> subprocess.CompletedProcess:
