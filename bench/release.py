@@ -139,13 +139,19 @@ def planned_jobs(run: Run) -> list[PlannedJob]:
     return jobs
 
 
-def stored_rows(job_dir: Path) -> int:
-    """Episodes stored in one job folder (Parquet and journal), 0 where it does not exist yet."""
+def _stored(job_dir: Path):
+    """The rows stored in one job folder (Parquet and journal), None where it holds none yet."""
     from bench.store import read_job
 
     if not (job_dir / "episodes.parquet").exists() and not (job_dir / "episodes.journal").exists():
-        return 0
-    return len(read_job(job_dir))
+        return None
+    return read_job(job_dir)
+
+
+def stored_rows(job_dir: Path) -> int:
+    """Episodes stored in one job folder, 0 where it does not exist yet."""
+    rows = _stored(job_dir)
+    return 0 if rows is None else len(rows)
 
 
 # --- running ------------------------------------------------------------------------------------
@@ -240,10 +246,8 @@ def checkpoint_hashes(repo: Path) -> dict[str, str]:
 
 
 def job_summary(job_dir: Path, planned: Optional[PlannedJob]) -> dict:
-    from bench.store import read_job
-
-    rows = read_job(job_dir) if (job_dir / "episodes.parquet").exists() or (job_dir / "episodes.journal").exists() \
-        else None
+    """One job's line of the manifest: stored against planned episodes, label, config hash, commits, errors."""
+    rows = _stored(job_dir)
     entry = {"episodes": 0 if rows is None else len(rows), "planned": planned.episodes if planned else None}
     if rows is not None and len(rows):
         entry["label"] = str(rows["planner_label"].iloc[0])
@@ -272,7 +276,7 @@ def write_manifest(artefact: Artefact, root: Path, repo: Path, jobs: dict[str, l
             entry = job_summary(folder / rel, job)
             job_entries[rel] = entry
             planned_total += job.episodes
-            stored_total += entry["episodes"]
+            stored_total += min(entry["episodes"], job.episodes)
     manifest = {
         "artefact": artefact.name,
         "title": artefact.title,
