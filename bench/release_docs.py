@@ -58,18 +58,40 @@ def _minutes(seconds) -> str:
     return f"{float(seconds) / 60:.0f} min" if seconds else "not recorded"
 
 
-def artefact_section(artefact: Artefact, root: Path, docs_dir: Path, n_boot: int = 10000) -> str:
+def progress(artefact: Artefact, root: Path) -> tuple[int, int]:
+    """(stored, planned) episodes of an artefact, counted from its folder against the expanded plan (a job's
+    surplus rows do not count for another job), whether or not a release is writing it."""
+    from bench.release import planned_jobs, stored_rows
+
+    stored = planned = 0
+    for run in artefact.runs:
+        for job in planned_jobs(run):
+            folder = root / artefact.name / run.dir / job.dir if run.dir else root / artefact.name / job.dir
+            stored += min(stored_rows(folder), job.episodes)
+            planned += job.episodes
+    return stored, planned
+
+
+def status_text(stored: int, planned: int) -> str:
+    return "complete" if planned and stored >= planned else ("partial" if stored else "not started")
+
+
+def artefact_section(artefact: Artefact, root: Path, docs_dir: Path, counts: tuple[int, int],
+                     n_boot: int = 10000) -> str:
     folder = root / artefact.name
-    manifest = read_manifest(folder)
+    manifest = read_manifest(folder) or {}
+    stored, planned = counts
     lines = [f"## {artefact.name}: {artefact.title}", ""]
-    if manifest is None or not manifest.get("episodes"):
-        lines += ["Not generated yet: `python -m bench.release --only " + artefact.name + "`.", ""]
+    if not stored:
+        lines += [f"Not started ({planned:,} episode{'s' if planned != 1 else ''} planned): "
+                  f"`python -m bench.release --only {artefact.name}`.", ""]
         return "\n".join(lines)
-    status = manifest["status"]
-    lines.append(f"{manifest['episodes']:,} of {manifest['planned_episodes']:,} planned episodes stored "
-                 f"(**{status}**); {_minutes(manifest.get('wall_time_s'))} of release time on "
-                 f"{_machines(manifest)}; [manifest]({_rel(folder / MANIFEST, docs_dir)}) "
-                 f"(commands, commits, checkpoint hashes, rows per job).")
+    status = status_text(stored, planned)
+    where = (f"; [manifest]({_rel(folder / MANIFEST, docs_dir)}) (commands, commits, checkpoint hashes, rows per "
+             f"job)" if manifest else "")
+    spent = (f"{_minutes(manifest.get('wall_time_s'))} of release time on {_machines(manifest)}" if manifest
+             else "no release session has finished this artefact yet")
+    lines.append(f"{stored:,} of {planned:,} planned episodes stored (**{status}**); {spent}{where}.")
     if status != "complete":
         lines.append("The numbers below are over the episodes stored so far and will move as the rest is run.")
     lines.append("")
@@ -133,7 +155,7 @@ def update_readme(artefacts: list[Artefact], root: Path, readme: Path) -> Path:
 
 
 def write_results_page(artefacts: list[Artefact], root: Path, path: Path, n_boot: int = 10000) -> Path:
-    """Write the page for every artefact of the plan (those not generated yet are listed as such)."""
+    """Write the page for every artefact of the plan (those not started yet are listed with their plan)."""
     path = Path(path).resolve()
     docs_dir = path.parent
     head = ["# Results: the canonical set", "",
@@ -146,10 +168,10 @@ def write_results_page(artefacts: list[Artefact], root: Path, path: Path, n_boot
     sections = []
     for a in artefacts:
         manifest = read_manifest(root / a.name) or {}
-        head.append(f"| {a.name} | {manifest.get('status', 'not generated')} | "
-                    f"{manifest.get('episodes', 0):,} / {manifest.get('planned_episodes', 0):,} | "
+        counts = progress(a, root)
+        head.append(f"| {a.name} | {status_text(*counts)} | {counts[0]:,} / {counts[1]:,} | "
                     f"{_minutes(manifest.get('wall_time_s'))} |")
-        sections.append(artefact_section(a, root, docs_dir, n_boot=n_boot))
+        sections.append(artefact_section(a, root, docs_dir, counts, n_boot=n_boot))
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("\n".join(head) + "\n\n" + "\n".join(sections))
     return path

@@ -78,8 +78,8 @@ def test_a_release_runs_resumes_and_writes_its_manifest_and_page(tmp_path):
     assert (root / "tiny" / orca / "episodes.parquet").exists()
     assert len(manifest["sessions"]) == 1 and manifest["sessions"][0]["machine"]["cores"] >= 1
     text = page.read_text()
-    assert "| tiny | complete | 4 / 4 |" in text and "| pooled | not generated | 0 / 0 |" in text
-    assert "Not generated yet: `python -m bench.release --only pooled`" in text
+    assert "| tiny | complete | 4 / 4 |" in text and "| pooled | not started | 0 / 1 |" in text
+    assert "Not started (1 episode planned): `python -m bench.release --only pooled`" in text
     # a rerun resumes: nothing new is computed, the sessions accumulate
     assert release.main(args) == 0
     manifest = yaml.safe_load((root / "tiny" / "MANIFEST.yaml").read_text())
