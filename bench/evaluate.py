@@ -203,14 +203,18 @@ def sim_config(env_cfg) -> SimConfig:
 
 
 # -- the job -------------------------------------------------------------------------------------
-def evaluate(cfg: DictConfig, output_dir, planner=None) -> pd.DataFrame:
-    """Run one evaluation job; returns the job's episode table (stored rows included)."""
+def evaluate(cfg: DictConfig, output_dir, planner=None, overrides: Optional[list[str]] = None) -> pd.DataFrame:
+    """Run one evaluation job; returns the job's episode table (stored rows included).
+
+    Each run appends its provenance (``overrides``, the job's command-line overrides; wall time, machine,
+    commit, checkpoint) to ``<output_dir>/runs.jsonl`` (:func:`bench.provenance.record_run`)."""
     from hydra.utils import instantiate
 
     from bench.runner import run_episodes
     from bench.store import ResultStore, config_hash
     from envs.scenarios import get_scene
 
+    started, t_start = time.time(), time.monotonic()
     suite, indices = suite_indices(cfg.suite)
     validate_planner_config(cfg.planner)
     style = planner_style(cfg.planner)
@@ -284,6 +288,10 @@ def evaluate(cfg: DictConfig, output_dir, planner=None) -> pd.DataFrame:
                 flush_cost = last_flush - t_flush
     finally:
         store.close()
+        from bench.provenance import record_run
+
+        record_run(output_dir, overrides if overrides is not None else sys.argv[1:], started,
+                   time.monotonic() - t_start, n_new, commit, getattr(planner, "checkpoint", None), fingerprint)
         if progress is not None:
             progress.close()
     df = store.dataframe()
@@ -357,7 +365,8 @@ def _hydra_main():
     @hydra.main(version_base="1.3", config_path="pkg://conf", config_name="evaluate")
     def app(cfg: DictConfig):
         skip_final_collection()
-        evaluate(cfg, HydraConfig.get().runtime.output_dir)
+        hc = HydraConfig.get()
+        evaluate(cfg, hc.runtime.output_dir, overrides=list(hc.overrides.task))
 
     return app
 

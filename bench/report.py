@@ -11,9 +11,11 @@ evaluator) and ``config.yaml``.  From them this module builds
   figures from per-episode ``.npz`` logs (:func:`trajectory_distribution_plot`),
 
 as Markdown, LaTeX (booktabs) and CSV.  Every number comes from
-:func:`bench.metrics.aggregate` (means with 95 % scene-bootstrap CIs).
+:func:`bench.metrics.aggregate` (means with 95 % scene-bootstrap CIs).  The results
+page ``index.html`` (:mod:`bench.report_page`) shows them all with the episodes behind them.
 
-Usage: ``python -m bench.report <results_dir> [--out DIR]``.
+Usage: ``python -m bench.report <results_dir> [--out DIR]``; ``--compare A B`` prints the paired
+comparison of two planner labels (:mod:`bench.compare`) instead.
 """
 
 from __future__ import annotations
@@ -544,13 +546,18 @@ def _trajectory_scenes(df: pd.DataFrame, per_suite: int = 5) -> list[tuple[str, 
 
 
 # --- the whole report ------------------------------------------------------------------------
-def write_report(root, out_dir=None, n_boot: int = 10000, seed: int = 0) -> dict[str, Path]:
+def write_report(root, out_dir=None, n_boot: int = 10000, seed: int = 0, page: bool = True,
+                 reference: Optional[str] = None, max_episodes: int = 24,
+                 scenes: Sequence[tuple[str, int]] = ()) -> dict[str, Path]:
     """Every table (Markdown, LaTeX, CSV) and figure for the results under ``root``.
 
     Writes into ``out_dir`` (default ``<root>/report``): ``tables/{comparison,style,
     category}.{md,tex,csv}``, ``figures/pareto_ttg_psi_<suite>.{png,pdf}`` per
     suite, ``figures/trajectories_<suite>_<index>.{png,pdf}`` for a few scenes with
-    logs, and ``report.md`` linking them all.  Returns name -> path.
+    logs, ``report.md`` linking them all and, with ``page``, the results page
+    ``index.html`` (:func:`bench.report_page.write_page`: ``reference`` row of the
+    paired comparisons, at most ``max_episodes`` episodes per row, side-by-side
+    ``scenes``).  Returns name -> path.
     """
     df = load_results(root)
     out = Path(out_dir) if out_dir is not None else Path(root) / "report"
@@ -591,6 +598,12 @@ def write_report(root, out_dir=None, n_boot: int = 10000, seed: int = 0) -> dict
         sections.append(faults)
     (out / "report.md").write_text(head + "\n" + "\n".join(sections))
     paths["report_md"] = out / "report.md"
+    if page:
+        from bench.report_page import write_page
+
+        paths["page_html"], _ = write_page(df, tables, paths, out, root, episode_log_path, METRIC_DISPLAY,
+                                           KEY_DISPLAY, reference=reference, max_episodes=max_episodes,
+                                           n_boot=n_boot, seed=seed, scenes=scenes)
     return paths
 
 
@@ -619,6 +632,13 @@ def fault_summary(df: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+def _scene_arg(text: str) -> tuple[str, int]:
+    suite, _, index = text.rpartition(":")
+    if not suite or not index.isdigit():
+        raise ValueError(f"--scene {text!r}: expected SUITE:INDEX, e.g. random_crowd:12")
+    return suite, int(index)
+
+
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """``python -m bench.report <results_dir> [--out DIR]``: write the report, print where everything went."""
     parser = argparse.ArgumentParser(prog="python -m bench.report", description=__doc__.split("\n")[0])
@@ -626,9 +646,26 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     parser.add_argument("--out", default=None, help="output directory (default: <results_dir>/report)")
     parser.add_argument("--n-boot", type=int, default=10000, help="bootstrap resamples (default 10000)")
     parser.add_argument("--seed", type=int, default=0, help="bootstrap seed (default 0)")
+    parser.add_argument("--compare", nargs=2, metavar=("A", "B"), default=None,
+                        help="print the paired comparison of planner labels A and B (A - B) and write nothing")
+    parser.add_argument("--reference", default=None, help="page: the label every row is compared with "
+                        "(default: the first row of the comparison table)")
+    parser.add_argument("--max-episodes", type=int, default=24, help="page: episodes shown per row (default 24)")
+    parser.add_argument("--scene", action="append", default=[], metavar="SUITE:INDEX",
+                        help="page: a scene whose side-by-side figure is shown (repeatable)")
+    parser.add_argument("--no-page", action="store_true", help="do not write index.html")
     args = parser.parse_args(argv)
     try:
-        paths = write_report(args.results_dir, args.out, n_boot=args.n_boot, seed=args.seed)
+        if args.compare:
+            from bench.compare import format_comparison, paired_comparison
+
+            result = paired_comparison(load_results(args.results_dir), *args.compare, n_boot=args.n_boot,
+                                       seed=args.seed)
+            print(format_comparison(result, {m: d for m, (_, d) in METRIC_DISPLAY.items()}), end="")
+            return 0
+        scenes = [_scene_arg(s) for s in args.scene]
+        paths = write_report(args.results_dir, args.out, n_boot=args.n_boot, seed=args.seed, page=not args.no_page,
+                             reference=args.reference, max_episodes=args.max_episodes, scenes=scenes)
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

@@ -7,6 +7,8 @@ Layout of a job directory::
     episodes.parquet     one row per finished episode, sorted by (suite, index, seed)
     episodes.journal     rows added since the last rewrite of episodes.parquet (JSON lines; removed at the end)
     logs/<suite>_<index>_<seed>.npz   optional per-episode EpisodeLogs (run.save_logs=true)
+    runs.jsonl           one line per run of the job: overrides, wall time, machine, commit, checkpoint
+                         (written by the evaluator, read by bench.provenance; not by this module)
 
 Rows are keyed by ``(suite, index, seed)``.  Each row is appended to the journal
 the moment it is added (one short write, no rewrite), so a job killed at any
