@@ -116,16 +116,16 @@ def paired_bootstrap_ci(diff: np.ndarray, defined: np.ndarray, n_boot: int, rng:
                         level: float = 95.0, chunk: int = 2000) -> tuple[np.ndarray, np.ndarray]:
     """Percentile interval of the mean paired difference per column of ``diff`` (pairs x metrics).
 
-    A resample draws the pairs with replacement (multinomial counts) and takes the mean of the defined
+    A resample draws the pairs with replacement (as counts per pair) and takes the mean of the defined
     differences in it; resamples without a defined pair are left out; NaN when none has one."""
     n, m = diff.shape
     stats = np.empty((n_boot, m))
-    weights_of = np.full(n, 1.0 / n)
     d = np.where(defined, diff, 0.0)
     c = defined.astype(np.float64)
     for start in range(0, n_boot, chunk):
         k = min(chunk, n_boot - start)
-        w = rng.multinomial(n, weights_of, size=k).astype(np.float64)
+        draws = rng.integers(0, n, size=(k, n)) + (np.arange(k) * n)[:, None]
+        w = np.bincount(draws.ravel(), minlength=k * n).reshape(k, n).astype(np.float64)
         with np.errstate(invalid="ignore", divide="ignore"):
             stats[start:start + k] = (w @ d) / (w @ c)
     tail = (100.0 - level) / 2.0

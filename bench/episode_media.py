@@ -12,13 +12,14 @@ and, optionally, the occupancy map of its scene (the log does not carry the map;
 from __future__ import annotations
 
 import warnings
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional, Sequence
 
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
-from envs.types import EpisodeLog, OccupancyMap
+from envs.types import EpisodeLog, OccupancyMap, Outcome
 
 #: Palette entries (index -> RGB) shared by every image; planner colours start at LABEL_BASE.
 PALETTE = {"bg": (255, 255, 255), "map": (120, 120, 120), "ped": (255, 127, 14), "ped_path": (255, 205, 160),
@@ -47,7 +48,9 @@ def _palette_bytes() -> list[int]:
 
 
 def _font():
-    return ImageFont.load_default()
+    """Pillow's built-in bitmap font: a GIF frame's text costs microseconds with it, a millisecond with the
+    scalable default font."""
+    return ImageFont.load_default_imagefont()
 
 
 def scene_map(suite: str, index: int) -> Optional[OccupancyMap]:
@@ -165,8 +168,8 @@ def thumbnail(log: EpisodeLog, path, occupancy: Optional[OccupancyMap] = None, s
     return path
 
 
-def episode_gif(log: EpisodeLog, path, occupancy: Optional[OccupancyMap] = None, size: int = 320,
-                max_frames: int = 80, title: str = "") -> Path:
+def episode_gif(log: EpisodeLog, path, occupancy: Optional[OccupancyMap] = None, size: int = 256,
+                max_frames: int = 60, title: str = "") -> Path:
     """An animated GIF of the episode, at real time: at most ``max_frames`` frames evenly spaced over the
     recorded states (the last always kept, and held for a second), each with the robot's trail, the
     pedestrians (discs, velocity ticks of 1 s) and the time; the last frame names the outcome."""
@@ -175,10 +178,15 @@ def episode_gif(log: EpisodeLog, path, occupancy: Optional[OccupancyMap] = None,
     view = _view_of([log], size, top=14)
     base = view.background(occupancy)
     font = _font()
-    T = log.robot_states.shape[0]
+    ImageDraw.Draw(base).text((3, 1), title, fill=_color("ink"), font=font)
+    title_w = int(ImageDraw.Draw(base).textlength(title, font=font)) + 12 if title else 3
+    T, N = log.robot_states.shape[0], log.ped_positions.shape[1]
     steps = np.unique(np.linspace(0, T - 1, min(int(max_frames), T)).round().astype(int))
     stride = np.diff(steps, append=steps[-1] + 1)
     robot_px = [tuple(q) for q in view.px(log.robot_states[:, :2])]
+    ped_px = view.px(log.ped_positions).reshape(T, N, 2)  # every pixel position at once: numpy per frame is slow
+    tip_px = view.px(log.ped_positions + log.ped_velocities).reshape(T, N, 2)
+    ped_r = np.maximum(np.asarray(log.ped_radii, dtype=np.float64) * view.scale, 1.5)
     frames = []
     for t in steps:
         img = base.copy()
@@ -186,14 +194,13 @@ def episode_gif(log: EpisodeLog, path, occupancy: Optional[OccupancyMap] = None,
         _goal(draw, view, log.goal)
         if t > 0:
             draw.line(robot_px[:t + 1], fill=_color("robot"), width=2)
-        for j in range(log.ped_positions.shape[1]):
-            _disc(draw, view, log.ped_positions[t, j], log.ped_radii[j], _color("ped"), outline=_color("ink"))
-            _line(draw, view, [log.ped_positions[t, j], log.ped_positions[t, j] + log.ped_velocities[t, j]],
-                  _color("ink"))
+        for (cx, cy), (vx, vy), r in zip(ped_px[t].tolist(), tip_px[t].tolist(), ped_r.tolist()):
+            draw.ellipse([cx - r, cy - r, cx + r, cy + r], fill=_color("ped"), outline=_color("ink"))
+            draw.line([(cx, cy), (vx, vy)], fill=_color("ink"))
         final = t == T - 1
         _robot(draw, view, log.robot_states[t], log.robot_radius, _outcome_color(log) if final else _color("robot"))
-        text = f"{title}  t = {t * log.dt:.2f} s" + (f"  [{log.outcome.value}]" if final else "")
-        draw.text((3, 1), text.strip(), fill=_color("ink"), font=font)
+        text = f"t = {t * log.dt:.2f} s" + (f"  [{log.outcome.value}]" if final else "")
+        draw.text((title_w, 1), text, fill=_color("ink"), font=font)
         frames.append(img)
     durations = [max(int(round(1000.0 * log.dt * s)), 20) for s in stride]
     durations[-1] = 1000
@@ -204,12 +211,39 @@ def episode_gif(log: EpisodeLog, path, occupancy: Optional[OccupancyMap] = None,
     return path
 
 
-def side_by_side(logs: Sequence[EpisodeLog], labels: Sequence[str], path, occupancy: Optional[OccupancyMap] = None,
+@dataclass
+class PathLog:
+    """The parts of an :class:`envs.types.EpisodeLog` that :func:`side_by_side` draws (see :func:`read_path_log`)."""
+
+    robot_states: np.ndarray
+    ped_positions: np.ndarray
+    ped_radii: np.ndarray
+    goal: np.ndarray
+    robot_radius: float
+    dt: float
+    outcome: Outcome
+    has_map: bool
+    suite: str
+    index: int
+
+
+def read_path_log(path) -> PathLog:
+    """Read only what :func:`side_by_side` needs from an ``EpisodeLog.save_npz`` file (an .npz decompresses
+    each array on access, so a third of the arrays is about a third of the time)."""
+    with np.load(path, allow_pickle=False) as z:
+        return PathLog(robot_states=z["robot_states"], ped_positions=z["ped_positions"], ped_radii=z["ped_radii"],
+                       goal=z["goal"], robot_radius=float(z["robot_radius"]), dt=float(z["dt"]),
+                       outcome=Outcome(str(z["outcome"])), has_map=bool(z["has_map"]), suite=str(z["suite"]),
+                       index=int(z["index"]))
+
+
+def side_by_side(logs: Sequence, labels: Sequence[str], path, occupancy: Optional[OccupancyMap] = None,
                  size: int = 420, title: str = "") -> Path:
-    """One scene, several episodes: every robot path in the colour of its label (k-th label =
-    :func:`label_color` (k)), ending in a disc of that colour with a black (success) or red (any other
-    outcome) outline; the pedestrians' paths (grey) of the first log (they do not react to the robot, so they
-    are the same in every episode of the scene), start and goal; a legend with each label's outcome."""
+    """One scene, several episodes (:class:`envs.types.EpisodeLog` or :class:`PathLog`): every robot path in
+    the colour of its label (k-th label = :func:`label_color` (k)), ending in a disc of that colour with a
+    black (success) or red (any other outcome) outline; the pedestrians' paths (grey) of the first log (they
+    do not react to the robot, so they are the same in every episode of the scene), start and goal; a legend
+    with each label's outcome."""
     logs = list(logs)
     if not logs or len(logs) != len(labels):
         raise ValueError(f"side_by_side: {len(logs)} logs for {len(labels)} labels (need the same, at least one)")
@@ -238,7 +272,8 @@ def side_by_side(logs: Sequence[EpisodeLog], labels: Sequence[str], path, occupa
     for log, label in zip(logs, labels):
         c = LABEL_BASE + order.index(label) % len(LABEL_COLORS)
         draw.rectangle([4, y + 2, 14, y + 10], fill=c)
-        draw.text((18, y), f"{label}: {log.outcome.value} after {log.global_time:.2f} s", fill=_color("ink"),
+        seconds = (log.robot_states.shape[0] - 1) * log.dt
+        draw.text((18, y), f"{label}: {log.outcome.value} after {seconds:.2f} s", fill=_color("ink"),
                   font=font)
         y += line_h
     path = Path(path)

@@ -248,23 +248,24 @@ class _Media:
         return _rel(png, self.out), _rel(gif, self.out)
 
     def scene(self, rows: pd.DataFrame, suite: str, index: int) -> Optional[str]:
-        """The side-by-side figure of scene (suite, index): the first stored episode of every label."""
+        """The side-by-side figure of scene (suite, index): the first stored episode (lowest seed) of every
+        label."""
         from bench import episode_media
-        from envs.types import EpisodeLog
 
         logs, labels = [], []
-        for label, g in rows.groupby("planner_label", sort=False):
-            for _, row in g.sort_values("seed").iterrows():
-                p = self.log_path_of(row)
-                if p.is_file():
-                    logs.append(p)
-                    labels.append(str(label))
-                    break
+        cols = [c for c in ("planner_label", "suite", "index", "seed", "source_dir", "job_dir") if c in rows.columns]
+        for row in rows[cols].sort_values("seed", kind="stable").to_dict("records"):
+            if str(row["planner_label"]) in labels:
+                continue
+            p = self.log_path_of(row)
+            if p.is_file():
+                logs.append(p)
+                labels.append(str(row["planner_label"]))
         if not logs:
             return None
         target = self.out / "scenes" / f"{suite}_{int(index)}.png"
         if not (target.is_file() and all(_fresh(target, p) for p in logs)):
-            loaded = [EpisodeLog.load_npz(p) for p in logs]
+            loaded = [episode_media.read_path_log(p) for p in logs]
             episode_media.side_by_side(loaded, labels, target, self.occupancy(loaded[0]), title=f"{suite} #{index}")
             self.drawn += 1
         return _rel(target, self.out)
@@ -312,17 +313,16 @@ def episodes_html(df: pd.DataFrame, labels: Sequence[str], label_links: dict, ou
         summary = ", ".join(f"{int(n)} {_esc(k)}" for k, n in counts.items())
         shown = choose_episodes(rows, max_episodes, seed)
         cards = []
-        for _, row in shown.iterrows():
+        for row in shown.to_dict("records"):
             m = media.episode(row, slug(label))
             any_log = any_log or m is not None
             key = (row["suite"], row["index"])
             if key not in scene_links:
                 scene_links[key] = media.scene(scene_rows[key], str(key[0]), int(key[1])) if m else None
             cards.append(_card(row, m, scene_links.get(key), metric_display))
-        n_fail = int((rows["outcome"].astype(str) != "success").sum())
-        more = (f' <span class="note">({n_fail - int((shown["outcome"] != "success").sum())} more failures in '
-                f'<a href="{_rel(fail_csv, out)}">episodes/failures.csv</a>)</span>'
-                if n_fail > (shown["outcome"] != "success").sum() else "")
+        hidden = int((rows["outcome"].astype(str) != "success").sum() - (shown["outcome"] != "success").sum())
+        more = (f' <span class="note">({hidden} more failures in <a href="{_rel(fail_csv, out)}">'
+                f'episodes/failures.csv</a>)</span>' if hidden else "")
         parts.append(f'<h3 id="{label_links[label]}">{_esc(label)}</h3><p>{len(rows)} episodes: {summary}; '
                      f'shown: {len(shown)}{more}</p><div class="gallery">{"".join(cards)}</div>')
     note = ("" if any_log else '<p class="note">No episode logs are stored for this sweep, so the episodes are '
@@ -491,3 +491,59 @@ def write_page(df: pd.DataFrame, tables: dict, figures: dict, out, root, log_pat
     path.write_text(page, encoding="utf-8")
     timings["total_s"] = time.perf_counter() - t0
     return path, {"timings": timings, "images": counts}
+
+
+# --- looking at it -----------------------------------------------------------------------------
+BROWSERS = ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable")
+
+
+def find_browser() -> Optional[str]:
+    """The first headless-capable Chromium of the system on PATH, or None."""
+    import shutil
+
+    return next((shutil.which(b) for b in BROWSERS if shutil.which(b)), None)
+
+
+def screenshot(page, png, width: int = 1400, height: int = 3000, browser: Optional[str] = None) -> Path:
+    """Render ``page`` with headless Chromium (from the file system, as a reader opens it) into ``png``.
+
+    Raises RuntimeError when no browser is found (install the system package, e.g. ``apt-get install
+    chromium``) or the browser fails."""
+    import subprocess
+
+    browser = browser or find_browser()
+    if browser is None:
+        raise RuntimeError(f"no headless Chromium on PATH (looked for {', '.join(BROWSERS)}); install the system "
+                           f"package (e.g. apt-get install chromium) or open {page} in any browser")
+    png = Path(png).resolve()
+    png.parent.mkdir(parents=True, exist_ok=True)
+    cmd = [browser, "--headless", "--disable-gpu", "--no-sandbox", "--hide-scrollbars",
+           f"--window-size={int(width)},{int(height)}", f"--screenshot={png}", Path(page).resolve().as_uri()]
+    done = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    if done.returncode != 0 or not png.is_file():
+        raise RuntimeError(f"{' '.join(cmd)} failed ({done.returncode}): {done.stderr[-2000:]}")
+    return png
+
+
+def main(argv=None) -> int:
+    """``python -m bench.report_page <index.html> <out.png> [--width W] [--height H]``: a screenshot."""
+    import argparse
+    import sys
+
+    parser = argparse.ArgumentParser(prog="python -m bench.report_page",
+                                     description="Screenshot a results page with headless Chromium.")
+    parser.add_argument("page")
+    parser.add_argument("png")
+    parser.add_argument("--width", type=int, default=1400)
+    parser.add_argument("--height", type=int, default=3000)
+    args = parser.parse_args(argv)
+    try:
+        print(screenshot(args.page, args.png, args.width, args.height))
+    except RuntimeError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

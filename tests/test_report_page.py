@@ -6,8 +6,6 @@ from __future__ import annotations
 
 import json
 import re
-import shutil
-import subprocess
 from html.parser import HTMLParser
 from pathlib import Path
 
@@ -17,7 +15,7 @@ import pytest
 from PIL import Image
 
 from bench import report as R
-from bench.report_page import choose_episodes, fmt_key, fmt_number
+from bench.report_page import choose_episodes, find_browser, fmt_key, fmt_number, screenshot
 from tests.test_report import fake_rows, tiny_log, write_job
 
 N_BOOT = 200
@@ -236,18 +234,18 @@ def test_choose_episodes_caps_and_samples_with_a_seed():
     assert len(choose_episodes(rows, 1)) == 1 and choose_episodes(rows, 1)["outcome"].iloc[0] == "collision"
 
 
-def _browser():
-    return next((shutil.which(b) for b in ("chromium", "chromium-browser", "google-chrome") if shutil.which(b)), None)
-
-
 @pytest.mark.slow
-@pytest.mark.skipif(_browser() is None, reason="no headless Chromium on this system (chromium, chromium-browser "
-                                               "or google-chrome)")
+@pytest.mark.skipif(find_browser() is None, reason="no headless Chromium on this system (chromium, "
+                                                   "chromium-browser or google-chrome)")
 def test_the_page_renders_in_headless_chromium(built, tmp_path):
     _, page, _ = built
-    shot = tmp_path / "page.png"
-    subprocess.run([_browser(), "--headless", "--disable-gpu", "--no-sandbox", f"--screenshot={shot}",
-                    "--window-size=1400,2400", page.resolve().as_uri()], check=True, timeout=120,
-                   capture_output=True)
+    shot = screenshot(page, tmp_path / "page.png", 1400, 2400)
     with Image.open(shot) as im:
         assert im.size == (1400, 2400) and len(set(im.convert("L").getdata())) > 10
+
+
+def test_screenshot_without_a_browser_says_what_to_do(built, tmp_path, monkeypatch):
+    monkeypatch.setenv("PATH", str(tmp_path))
+    _, page, _ = built
+    with pytest.raises(RuntimeError, match="no headless Chromium"):
+        screenshot(page, tmp_path / "x.png")
