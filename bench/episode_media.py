@@ -28,7 +28,9 @@ PALETTE = {"bg": (255, 255, 255), "map": (120, 120, 120), "ped": (255, 127, 14),
            "timeout": (148, 103, 189), "error": (140, 86, 75), "faint": (150, 150, 150),
            "faint_path": (215, 215, 215)}
 LABEL_COLORS = [(31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (148, 103, 189), (140, 86, 75),
-                (227, 119, 194), (127, 127, 127), (188, 189, 34), (23, 190, 207)]
+                (227, 119, 194), (127, 127, 127), (188, 189, 34), (23, 190, 207),  # tab10, then darker shades
+                (16, 60, 90), (128, 64, 7), (22, 80, 22), (107, 20, 20), (74, 52, 95), (70, 43, 38),
+                (114, 60, 97), (64, 64, 64), (94, 95, 17), (12, 95, 104)]
 _NAMES = list(PALETTE)
 LABEL_BASE = len(_NAMES)
 
@@ -38,7 +40,8 @@ def _color(name: str) -> int:
 
 
 def label_color(k: int) -> tuple[int, int, int]:
-    """The RGB colour of the k-th label of a side-by-side figure (matplotlib's tab10 order)."""
+    """The RGB colour of the k-th label of a side-by-side figure (matplotlib's tab10 order, then darker shades
+    of it; the 21st label repeats the first)."""
     return LABEL_COLORS[k % len(LABEL_COLORS)]
 
 
@@ -172,14 +175,13 @@ def episode_gif(log: EpisodeLog, path, occupancy: Optional[OccupancyMap] = None,
                 max_frames: int = 60, title: str = "") -> Path:
     """An animated GIF of the episode, at real time: at most ``max_frames`` frames evenly spaced over the
     recorded states (the last always kept, and held for a second), each with the robot's trail, the
-    pedestrians (discs, velocity ticks of 1 s) and the time; the last frame names the outcome."""
+    pedestrians (discs, velocity ticks of 1 s), ``title`` and the time; the last frame names the outcome."""
     if int(max_frames) < 2:
         raise ValueError(f"episode_gif: max_frames must be >= 2, got {max_frames!r}")
-    view = _view_of([log], size, top=14)
+    view = _view_of([log], size, top=26)  # two text lines: the title, then the time and outcome
     base = view.background(occupancy)
     font = _font()
     ImageDraw.Draw(base).text((3, 1), title, fill=_color("ink"), font=font)
-    title_w = int(ImageDraw.Draw(base).textlength(title, font=font)) + 12 if title else 3
     T, N = log.robot_states.shape[0], log.ped_positions.shape[1]
     steps = np.unique(np.linspace(0, T - 1, min(int(max_frames), T)).round().astype(int))
     stride = np.diff(steps, append=steps[-1] + 1)
@@ -200,7 +202,7 @@ def episode_gif(log: EpisodeLog, path, occupancy: Optional[OccupancyMap] = None,
         final = t == T - 1
         _robot(draw, view, log.robot_states[t], log.robot_radius, _outcome_color(log) if final else _color("robot"))
         text = f"t = {t * log.dt:.2f} s" + (f"  [{log.outcome.value}]" if final else "")
-        draw.text((title_w, 1), text, fill=_color("ink"), font=font)
+        draw.text((3, 13), text, fill=_color("ink"), font=font)
         frames.append(img)
     durations = [max(int(round(1000.0 * log.dt * s)), 20) for s in stride]
     durations[-1] = 1000
