@@ -275,7 +275,7 @@ def _card(row, media: Optional[tuple[str, str]], scene_link: Optional[str], metr
     outcome = str(row["outcome"])
     where = f"{_esc(row['suite'])} #{int(row['index'])}, seed {int(row['seed'])}"
     img = (f'<a href="{_esc(media[1])}" title="open the GIF"><img loading="lazy" src="{_esc(media[0])}" '
-           f'alt="{where}"></a>' if media else '<div class="note">no episode log stored</div>')
+           f'alt="{where}"></a>' if media else "")
     facts = [f'<span class="outcome-{_esc(outcome)}">{_esc(outcome)}</span>']
     for m, col in (("ttg", "ttg"), ("mean_d", "mean_d")):
         v = row.get(col)
@@ -312,10 +312,10 @@ def episodes_html(df: pd.DataFrame, labels: Sequence[str], label_links: dict, ou
         counts = rows["outcome"].astype(str).value_counts()
         summary = ", ".join(f"{int(n)} {_esc(k)}" for k, n in counts.items())
         shown = choose_episodes(rows, max_episodes, seed)
-        cards = []
+        cards, with_log = [], 0
         for row in shown.to_dict("records"):
             m = media.episode(row, slug(label))
-            any_log = any_log or m is not None
+            with_log += m is not None
             key = (row["suite"], row["index"])
             if key not in scene_links:
                 scene_links[key] = media.scene(scene_rows[key], str(key[0]), int(key[1])) if m else None
@@ -323,8 +323,11 @@ def episodes_html(df: pd.DataFrame, labels: Sequence[str], label_links: dict, ou
         hidden = int((rows["outcome"].astype(str) != "success").sum() - (shown["outcome"] != "success").sum())
         more = (f' <span class="note">({hidden} more failures in <a href="{_rel(fail_csv, out)}">'
                 f'episodes/failures.csv</a>)</span>' if hidden else "")
+        any_log = any_log or with_log > 0
+        missing = f' <span class="note">({len(shown) - with_log} shown without a stored episode log)</span>' \
+            if with_log < len(shown) else ""
         parts.append(f'<h3 id="{label_links[label]}">{_esc(label)}</h3><p>{len(rows)} episodes: {summary}; '
-                     f'shown: {len(shown)}{more}</p><div class="gallery">{"".join(cards)}</div>')
+                     f'shown: {len(shown)}{more}{missing}</p><div class="gallery">{"".join(cards)}</div>')
     note = ("" if any_log else '<p class="note">No episode logs are stored for this sweep, so the episodes are '
             'listed without trajectories; rerun it with <code>run.save_logs=true</code> to see them.</p>')
     drawn_scenes = [k for k, v in scene_links.items() if v]

@@ -186,7 +186,7 @@ def test_episodes_failures_first_tracebacks_and_gifs(built):
     assert len(gifs) == 10  # 5 shown for each of the two planners with logs; none for the third
     with Image.open(gifs[0]) as im:
         assert im.n_frames > 5
-    assert "no episode log stored" in text  # sogudiff's episodes are listed without images
+    assert "(5 shown without a stored episode log)" in text  # sogudiff's episodes are listed without images
     failures = pd.read_csv(sweep / "report" / "episodes" / "failures.csv")
     assert set(failures["outcome"]) == {"error", "collision", "timeout"}
     assert len(failures) == 3 + 3  # sfm's three and sogudiff's three timeouts (9 of 12 succeed)
