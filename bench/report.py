@@ -601,9 +601,8 @@ def write_report(root, out_dir=None, n_boot: int = 10000, seed: int = 0, page: b
     if page:
         from bench.report_page import write_page
 
-        paths["page_html"], _ = write_page(df, tables, paths, out, root, episode_log_path, METRIC_DISPLAY,
-                                           KEY_DISPLAY, reference=reference, max_episodes=max_episodes,
-                                           n_boot=n_boot, seed=seed, scenes=scenes)
+        paths["page_html"], _ = write_page(df, tables, paths, out, root, reference=reference,
+                                           max_episodes=max_episodes, n_boot=n_boot, seed=seed, scenes=scenes)
     return paths
 
 

@@ -33,6 +33,7 @@ import pandas as pd
 
 from bench.compare import COMPARE_METRICS, comparison_against
 from bench.provenance import job_provenance, sweep_command
+from bench.report import KEY_DISPLAY, METRIC_DISPLAY, episode_log_path
 
 #: Order in which a planner's failures are shown (an error first: it says most about the planner's code).
 FAILURE_ORDER = {"error": 0, "collision": 1, "collision_map": 2, "timeout": 3}
@@ -113,21 +114,32 @@ def slug(text: str) -> str:
     return f"{base}_{hashlib.sha1(str(text).encode()).hexdigest()[:6]}"
 
 
+def figure_caption(name: str) -> str:
+    """A caption for a figure of :func:`bench.report.write_report` from its name (``pareto_<suite>_png``,
+    ``trajectories_<suite>_<index>_png``); other names as they are."""
+    m = re.fullmatch(r"pareto_(.+)_png", name)
+    if m:
+        return f"TTG vs PSI, {m.group(1)} (95 % intervals as whiskers)"
+    m = re.fullmatch(r"trajectories_(.+)_(\d+)_png", name)
+    if m:
+        return f"{m.group(1)} #{m.group(2)}: every row's robot paths, all seeds"
+    return name
+
+
 def _rel(path: Path, out: Path) -> str:
     return Path(path).resolve().relative_to(out.resolve()).as_posix()
 
 
 # --- tables ------------------------------------------------------------------------------------
-def table_html(table: pd.DataFrame, name: str, metric_display: dict, key_display: dict,
-               label_links: Optional[dict] = None) -> str:
+def table_html(table: pd.DataFrame, name: str, label_links: Optional[dict] = None) -> str:
     """A sortable HTML table of a :mod:`bench.report` table frame: its key columns, each displayed metric
     (mean, and its 95 % interval on a second line and in the cell's title) and the counts.  Every cell has
     ``data-v`` (the CSV value, for sorting and for checks) and every header ``data-col`` (the CSV column)."""
     keys, metrics = list(table.attrs["keys"]), list(table.attrs["metrics"])
     counts = [c for c in ("n_episodes", "n_errors", "n_faults") if c in table.columns]
     count_names = {"n_episodes": "N", "n_errors": "Errors", "n_faults": "Faults"}
-    head = "".join(f'<th class="key" data-col="{_esc(k)}">{_esc(key_display.get(k, k))}</th>' for k in keys)
-    head += "".join(f'<th data-col="{_esc(m)}">{_esc(metric_display.get(m, (m,))[0])}</th>' for m in metrics)
+    head = "".join(f'<th class="key" data-col="{_esc(k)}">{_esc(KEY_DISPLAY.get(k, k))}</th>' for k in keys)
+    head += "".join(f'<th data-col="{_esc(m)}">{_esc(METRIC_DISPLAY.get(m, (m,))[0])}</th>' for m in metrics)
     head += "".join(f'<th data-col="{c}">{count_names[c]}</th>' for c in counts)
     rows = []
     for _, r in table.iterrows():
@@ -140,7 +152,7 @@ def table_html(table: pd.DataFrame, name: str, metric_display: dict, key_display
             data = repr(float(v)) if isinstance(v, (float, np.floating)) else _esc(v)
             cells.append(f'<td class="key" data-v="{data}">{text}</td>')
         for m in metrics:
-            d = metric_display.get(m, (m, 2))[1]
+            d = METRIC_DISPLAY.get(m, (m, 2))[1]
             v, lo, hi = r[m], r[f"{m}_lo"], r[f"{m}_hi"]
             interval = f"[{fmt_number(lo, d)}, {fmt_number(hi, d)}]" if np.isfinite(lo) and np.isfinite(hi) else ""
             title = f' title="95 % CI {interval}"' if interval else ""
@@ -153,13 +165,13 @@ def table_html(table: pd.DataFrame, name: str, metric_display: dict, key_display
             f'<tbody>{"".join(rows)}</tbody></table>')
 
 
-def comparison_html(comp: pd.DataFrame, metric_display: dict, label_links: dict) -> str:
+def comparison_html(comp: pd.DataFrame, label_links: dict) -> str:
     """The paired comparisons against the reference as a sortable table: per metric the difference
     (row - reference) and its paired bootstrap 95 % interval, bold when the interval excludes 0; the
     McNemar columns give the discordant episodes and the exact p-value."""
     metrics = [m for m in COMPARE_METRICS if m in comp.columns]
     head = ('<th class="key">Planner</th><th>Common episodes</th>'
-            + "".join(f"<th>Δ {_esc(metric_display.get(m, (m,))[0])}</th>" for m in metrics)
+            + "".join(f"<th>Δ {_esc(METRIC_DISPLAY.get(m, (m,))[0])}</th>" for m in metrics)
             + "<th>Only this succeeded</th><th>Only reference succeeded</th><th>McNemar p (exact)</th>")
     rows = []
     for _, r in comp.iterrows():
@@ -168,7 +180,7 @@ def comparison_html(comp: pd.DataFrame, metric_display: dict, label_links: dict)
             label = f'<a href="#{label_links[str(r["label"])]}">{label}</a>'
         cells = [f'<td class="key">{label}</td>', f'<td data-v="{int(r["n_common"])}">{int(r["n_common"])}</td>']
         for m in metrics:
-            d = metric_display.get(m, (m, 2))[1]
+            d = METRIC_DISPLAY.get(m, (m, 2))[1]
             v, lo, hi = r[m], r[f"{m}_lo"], r[f"{m}_hi"]
             sig = np.isfinite(lo) and np.isfinite(hi) and (lo > 0 or hi < 0)
             text = fmt_number(v, d) if not np.isfinite(v) or v <= 0 else "+" + fmt_number(v, d)
@@ -209,9 +221,8 @@ def _fresh(target: Path, source: Path) -> bool:
 class _Media:
     """Draws (or reuses) the images of the shown episodes and the side-by-side figures of their scenes."""
 
-    def __init__(self, out: Path, log_path_of):
+    def __init__(self, out: Path):
         self.out = out
-        self.log_path_of = log_path_of
         self.maps: dict = {}
         self.drawn = 0
         self.reused = 0
@@ -231,7 +242,7 @@ class _Media:
         from bench import episode_media
         from envs.types import EpisodeLog
 
-        log_path = self.log_path_of(row)
+        log_path = episode_log_path(row)
         if not log_path.is_file():
             return None
         stem = f"{row['suite']}_{int(row['index'])}_{int(row['seed'])}"
@@ -257,7 +268,7 @@ class _Media:
         for row in rows[cols].sort_values("seed", kind="stable").to_dict("records"):
             if str(row["planner_label"]) in labels:
                 continue
-            p = self.log_path_of(row)
+            p = episode_log_path(row)
             if p.is_file():
                 logs.append(p)
                 labels.append(str(row["planner_label"]))
@@ -271,7 +282,7 @@ class _Media:
         return _rel(target, self.out)
 
 
-def _card(row, media: Optional[tuple[str, str]], scene_link: Optional[str], metric_display: dict) -> str:
+def _card(row, media: Optional[tuple[str, str]], scene_link: Optional[str]) -> str:
     outcome = str(row["outcome"])
     where = f"{_esc(row['suite'])} #{int(row['index'])}, seed {int(row['seed'])}"
     img = (f'<a href="{_esc(media[1])}" title="open the GIF"><img loading="lazy" src="{_esc(media[0])}" '
@@ -280,7 +291,7 @@ def _card(row, media: Optional[tuple[str, str]], scene_link: Optional[str], metr
     for m, col in (("ttg", "ttg"), ("mean_d", "mean_d")):
         v = row.get(col)
         if v is not None and np.isfinite(v):
-            facts.append(f"{metric_display[m][0].split(' ')[0]} {fmt_number(v, 2)}")
+            facts.append(f"{METRIC_DISPLAY[m][0].split(' ')[0]} {fmt_number(v, 2)}")
     body = f"{img}<div>{where}</div><div>{', '.join(facts)}</div>"
     if scene_link:
         body += f'<div><a href="{_esc(scene_link)}">scene, every planner</a></div>'
@@ -293,11 +304,11 @@ def _card(row, media: Optional[tuple[str, str]], scene_link: Optional[str], metr
     return f'<div class="card">{body}</div>'
 
 
-def episodes_html(df: pd.DataFrame, labels: Sequence[str], label_links: dict, out: Path, log_path_of,
-                  max_episodes: int, seed: int, metric_display: dict) -> tuple[str, dict, list]:
+def episodes_html(df: pd.DataFrame, labels: Sequence[str], label_links: dict, out: Path, max_episodes: int,
+                  seed: int) -> tuple[str, dict, list]:
     """The episodes section, the counts of drawn / reused images and the (suite, index) of the scenes with a
     side-by-side figure; writes ``episodes/failures.csv``."""
-    media = _Media(out, log_path_of)
+    media = _Media(out)
     scene_rows = {k: g for k, g in df.groupby(["suite", "index"], sort=False)}
     scene_links: dict = {}
     parts = []
@@ -319,7 +330,7 @@ def episodes_html(df: pd.DataFrame, labels: Sequence[str], label_links: dict, ou
             key = (row["suite"], row["index"])
             if key not in scene_links:
                 scene_links[key] = media.scene(scene_rows[key], str(key[0]), int(key[1])) if m else None
-            cards.append(_card(row, m, scene_links.get(key), metric_display))
+            cards.append(_card(row, m, scene_links.get(key)))
         hidden = int((rows["outcome"].astype(str) != "success").sum() - (shown["outcome"] != "success").sum())
         more = (f' <span class="note">({hidden} more failures in <a href="{_rel(fail_csv, out)}">'
                 f'episodes/failures.csv</a>)</span>' if hidden else "")
@@ -387,14 +398,14 @@ def provenance_html(df: pd.DataFrame, root: Path) -> str:
 
 
 # --- the page ----------------------------------------------------------------------------------
-def write_page(df: pd.DataFrame, tables: dict, figures: dict, out, root, log_path_of, metric_display: dict,
-               key_display: dict, reference: Optional[str] = None, max_episodes: int = 24,
+def write_page(df: pd.DataFrame, tables: dict, figures: dict, out, root, reference: Optional[str] = None,
+               max_episodes: int = 24,
                n_boot: int = 10000, seed: int = 0, scenes: Sequence[tuple[str, int]] = ()) -> tuple[Path, dict]:
     """Write ``out/index.html`` (and its images under ``out/episodes/`` and ``out/scenes/``).
 
     ``df``: the :func:`bench.report.load_results` rows; ``tables``: name -> table frame (as written to
     ``out/tables/<name>.csv``); ``figures``: name -> written figure path (PNGs are shown);
-    ``log_path_of(row)``: where a row's episode log is; ``reference``: the label every row is compared
+    ``reference``: the label every row is compared
     with (default: the first row of the comparison table); ``scenes``: (suite, index) whose side-by-side
     figure is shown on the page (default: up to three scenes of the gallery on which the labels' outcomes
     differ most; each shown episode links its own).  Returns the page's path and a dict with the seconds
@@ -412,23 +423,23 @@ def write_page(df: pd.DataFrame, tables: dict, figures: dict, out, root, log_pat
 
     # tables
     parts = [f"<h2 id=\"tables\">{_esc(comparison.attrs['title'])}</h2>",
-             table_html(comparison, "comparison", metric_display, key_display, label_links)]
+             table_html(comparison, "comparison", label_links)]
     style = tables.get("style")
     if style is not None and style[[c for c in style.columns if c.startswith("style_")]].notna().any().any():
         parts += [f"<h2>{_esc(style.attrs['title'])}</h2>",
-                  table_html(style, "style", metric_display, key_display, label_links)]
+                  table_html(style, "style", label_links)]
     category = tables.get("category")
     if category is not None and category["category"].astype(str).nunique() > 1:
         parts += [f"<h2 id=\"categories\">{_esc(category.attrs['title'])}</h2>",
-                  table_html(category, "category", metric_display, key_display, label_links)]
+                  table_html(category, "category", label_links)]
     sections.append("".join(parts))
 
     # figures
-    figs = [(name, p) for name, p in figures.items() if str(p).endswith(".png")]
+    figs = [(figure_caption(name), p) for name, p in figures.items() if str(p).endswith(".png")]
     if figs:
         sections.append('<h2 id="figures">Figures</h2>' + "".join(
-            f'<figure><a href="{_esc(_rel(p, out))}"><img src="{_esc(_rel(p, out))}" alt="{_esc(name)}"></a>'
-            f'<figcaption>{_esc(name)}</figcaption></figure>' for name, p in figs))
+            f'<figure><a href="{_esc(_rel(p, out))}"><img src="{_esc(_rel(p, out))}" alt="{_esc(cap)}"></a>'
+            f'<figcaption>{_esc(cap)}</figcaption></figure>' for cap, p in figs))
     timings["tables_figures_s"] = time.perf_counter() - t0
 
     # paired comparisons, per suite
@@ -447,19 +458,18 @@ def write_page(df: pd.DataFrame, tables: dict, figures: dict, out, root, log_pat
         if ref not in present or len(present) < 2:
             continue
         comp = comparison_against(sdf, ref, labels=present, n_boot=n_boot, seed=seed)
-        parts += [f"<h3>{_esc(suite)}</h3>", comparison_html(comp, metric_display, label_links)]
+        parts += [f"<h3>{_esc(suite)}</h3>", comparison_html(comp, label_links)]
     sections.append("".join(parts) if len(parts) > 1 else parts[0] + '<p class="note">No other row shares '
                     'episodes with the reference.</p>')
     timings["paired_s"] = time.perf_counter() - t1
 
     # episodes and scenes
     t2 = time.perf_counter()
-    body, counts, drawn_scenes = episodes_html(df, labels, label_links, out, log_path_of, max_episodes, seed,
-                                               metric_display)
+    body, counts, drawn_scenes = episodes_html(df, labels, label_links, out, max_episodes, seed)
     sections.append(f'<h2 id="episodes">Episodes behind the numbers</h2><p class="note">Per row: its failures '
                     f'first, then a sample of successes, at most {int(max_episodes)}. A thumbnail opens the '
                     f'episode\'s GIF; "scene, every planner" shows every row\'s path on that scene.</p>' + body)
-    media = _Media(out, log_path_of)
+    media = _Media(out)
     chosen = []
     for suite, index in (scenes or most_disputed(df, drawn_scenes)):
         rows = df[(df["suite"].astype(str) == str(suite)) & (df["index"] == int(index))]

@@ -249,3 +249,17 @@ def test_screenshot_without_a_browser_says_what_to_do(built, tmp_path, monkeypat
     _, page, _ = built
     with pytest.raises(RuntimeError, match="no headless Chromium"):
         screenshot(page, tmp_path / "x.png")
+
+
+def test_side_by_side_scenes_chosen_and_given(sweep):
+    page, parsed = build(sweep)
+    text = page.read_text(encoding="utf-8")
+    side = text[text.index('<h2 id="scenes">'):text.index('<h2 id="provenance">')]
+    # by default the shown scenes where the outcomes differ most: sfm's error, collision and timeout scenes
+    assert re.findall(r'src="scenes/(geometric_\d+)\.png"', side) == ["geometric_3", "geometric_5", "geometric_8"]
+    assert "TTG vs PSI, geometric" in text
+    R.main([str(sweep), "--n-boot", "50", "--scene", "geometric:11", "--max-episodes", "2"])
+    text = page.read_text(encoding="utf-8")
+    side = text[text.index('<h2 id="scenes">'):text.index('<h2 id="provenance">')]
+    assert re.findall(r'src="scenes/(geometric_\d+)\.png"', side) == ["geometric_11"]
+    assert R.main([str(sweep), "--scene", "geometric-11"]) == 2
