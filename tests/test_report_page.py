@@ -6,6 +6,8 @@ from __future__ import annotations
 
 import json
 import re
+import shutil
+import subprocess
 from html.parser import HTMLParser
 from pathlib import Path
 
@@ -263,3 +265,32 @@ def test_side_by_side_scenes_chosen_and_given(sweep):
     side = text[text.index('<h2 id="scenes">'):text.index('<h2 id="provenance">')]
     assert re.findall(r'src="scenes/(geometric_\d+)\.png"', side) == ["geometric_11"]
     assert R.main([str(sweep), "--scene", "geometric-11"]) == 2
+
+
+SORT_HARNESS = """
+function cell(text, v) { return {textContent: text, dataset: v === undefined ? {} : {v: v}}; }
+var rows = [["b", "2.5"], ["a", "10"], ["c", "nan"], ["d", "-1"]].map(function (r) {
+  return {name: r[0], cells: [cell(r[0], r[0]), cell(r[1], r[1])]};
+});
+var body = {rows: rows.slice(), appendChild: function (r) {
+  this.rows.splice(this.rows.indexOf(r), 1); this.rows.push(r); }};
+var ths = [0, 1].map(function (i) { return {cellIndex: i, dataset: {}, on: {},
+  addEventListener: function (e, f) { this.on[e] = f; }, closest: function () { return table; }}; });
+var table = {tBodies: [body], querySelectorAll: function () { return ths; }};
+var document = {querySelectorAll: function () { return ths; }};
+SCRIPT
+var order = function () { return body.rows.map(function (r) { return r.name; }).join(""); };
+ths[1].on.click(); var up = order(); ths[1].on.click(); var down = order(); ths[0].on.click();
+console.log(up + " " + down + " " + order() + " " + ths[0].dataset.dir);
+"""
+
+
+@pytest.mark.skipif(shutil.which("node") is None, reason="no node to run the page's script")
+def test_the_sort_script_orders_numbers_and_text():
+    from bench.report_page import SORT_JS
+
+    out = subprocess.run(["node", "-e", SORT_HARNESS.replace("SCRIPT", SORT_JS)], capture_output=True, text=True,
+                         timeout=60)
+    assert out.returncode == 0, out.stderr
+    # by value ascending (the NaN cell sorts by its text, after the numbers), then descending; by name
+    assert out.stdout.split() == ["dbac", "cabd", "abcd", "asc"]
