@@ -3,10 +3,10 @@ and a side-by-side overlay of several episodes of one scene (PNG).
 
 They are drawn with Pillow on a palette image rather than with matplotlib (:mod:`envs.render`), because
 the page shows hundreds of them: a matplotlib frame costs tens of milliseconds, a Pillow frame well
-under one, so the capped gallery of a 5,500-episode sweep renders in seconds.  The look follows
-:mod:`envs.render`: occupancy map in grey, robot blue with a heading tick, pedestrians orange with
-their velocity (1 s of motion), goal gold.  Every function takes the :class:`envs.types.EpisodeLog`
-and, optionally, the occupancy map of its scene (the log does not carry the map; see :func:`scene_map`).
+under one.  The look follows :mod:`envs.render`: occupancy map in grey, robot blue with a heading
+tick, pedestrians orange with their velocity (1 s of motion), goal gold.  Every function takes the
+:class:`envs.types.EpisodeLog` and, optionally, the occupancy map of its scene (the log does not carry
+the map; see :func:`scene_map`).
 """
 
 from __future__ import annotations

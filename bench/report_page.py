@@ -114,6 +114,12 @@ def slug(text: str) -> str:
     return f"{base}_{hashlib.sha1(str(text).encode()).hexdigest()[:6]}"
 
 
+def safe_name(text: str) -> str:
+    """``text`` with every character but letters, digits, ``.``, ``-`` and ``_`` replaced by ``_`` (a
+    ``yaml:<path>`` suite name holds a colon and slashes)."""
+    return re.sub(r"[^A-Za-z0-9._-]+", "_", str(text))
+
+
 def figure_caption(name: str) -> str:
     """A caption for a figure of :func:`bench.report.write_report` from its name (``pareto_<suite>_png``,
     ``trajectories_<suite>_<index>_png``); other names as they are."""
@@ -245,7 +251,7 @@ class _Media:
         log_path = episode_log_path(row)
         if not log_path.is_file():
             return None
-        stem = f"{row['suite']}_{int(row['index'])}_{int(row['seed'])}"
+        stem = safe_name(f"{row['suite']}_{int(row['index'])}_{int(row['seed'])}")
         png = self.out / "episodes" / label_slug / f"{stem}.png"
         gif = self.out / "episodes" / label_slug / f"{stem}.gif"
         if _fresh(png, log_path) and _fresh(gif, log_path):
@@ -274,7 +280,7 @@ class _Media:
                 labels.append(str(row["planner_label"]))
         if not logs:
             return None
-        target = self.out / "scenes" / f"{suite}_{int(index)}.png"
+        target = self.out / "scenes" / f"{safe_name(suite)}_{int(index)}.png"
         if not (target.is_file() and all(_fresh(target, p) for p in logs)):
             loaded = [episode_media.read_path_log(p) for p in logs]
             episode_media.side_by_side(loaded, labels, target, self.occupancy(loaded[0]), title=f"{suite} #{index}")
@@ -399,17 +405,17 @@ def provenance_html(df: pd.DataFrame, root: Path) -> str:
 
 # --- the page ----------------------------------------------------------------------------------
 def write_page(df: pd.DataFrame, tables: dict, figures: dict, out, root, reference: Optional[str] = None,
-               max_episodes: int = 24,
-               n_boot: int = 10000, seed: int = 0, scenes: Sequence[tuple[str, int]] = ()) -> tuple[Path, dict]:
+               max_episodes: int = 24, n_boot: int = 10000, seed: int = 0,
+               scenes: Sequence[tuple[str, int]] = ()) -> tuple[Path, dict]:
     """Write ``out/index.html`` (and its images under ``out/episodes/`` and ``out/scenes/``).
 
     ``df``: the :func:`bench.report.load_results` rows; ``tables``: name -> table frame (as written to
-    ``out/tables/<name>.csv``); ``figures``: name -> written figure path (PNGs are shown);
-    ``reference``: the label every row is compared
-    with (default: the first row of the comparison table); ``scenes``: (suite, index) whose side-by-side
-    figure is shown on the page (default: up to three scenes of the gallery on which the labels' outcomes
-    differ most; each shown episode links its own).  Returns the page's path and a dict with the seconds
-    each part took (``"timings"``) and the numbers of images drawn and reused (``"images"``).
+    ``out/tables/<name>.csv``); ``figures``: name -> written figure path (PNGs are shown); ``reference``:
+    the label every row is compared with (default: the first row of the comparison table); ``scenes``:
+    (suite, index) whose side-by-side figure is shown on the page (default: up to three scenes of the
+    gallery on which the labels' outcomes differ most; each shown episode links its own).  Returns the
+    page's path and a dict with the seconds each part took (``"timings"``) and the numbers of images
+    drawn and reused (``"images"``).
     """
     t0 = time.perf_counter()
     out, root = Path(out), Path(root)
@@ -470,15 +476,18 @@ def write_page(df: pd.DataFrame, tables: dict, figures: dict, out, root, referen
                     f'first, then a sample of successes, at most {int(max_episodes)}. A thumbnail opens the '
                     f'episode\'s GIF; "scene, every planner" shows every row\'s path on that scene.</p>' + body)
     media = _Media(out)
-    chosen = []
+    chosen, missing = [], []
     for suite, index in (scenes or most_disputed(df, drawn_scenes)):
         rows = df[(df["suite"].astype(str) == str(suite)) & (df["index"] == int(index))]
         link = media.scene(rows, str(suite), int(index)) if len(rows) else None
         if link:
             chosen.append(f'<figure><img src="{_esc(link)}" alt="{_esc(suite)} {int(index)}">'
                           f'<figcaption>{_esc(suite)} #{int(index)}</figcaption></figure>')
-    if chosen:
-        sections.append('<h2 id="scenes">Side by side</h2>' + "".join(chosen))
+        else:
+            missing.append(f"{_esc(suite)} #{int(index)}")
+    if chosen or missing:
+        note = (f'<p class="note">No stored episode log for {", ".join(missing)}.</p>' if missing else "")
+        sections.append('<h2 id="scenes">Side by side</h2>' + "".join(chosen) + note)
     timings["episodes_s"] = time.perf_counter() - t2
     counts["drawn"] += media.drawn
 
@@ -488,9 +497,10 @@ def write_page(df: pd.DataFrame, tables: dict, figures: dict, out, root, referen
     timings["provenance_s"] = time.perf_counter() - t3
 
     n_err = int((df["outcome"].astype(str) == "error").sum())
-    nav = "".join(f'<a href="#{a}">{t}</a>' for a, t in (("tables", "Tables"), ("figures", "Figures"),
-                                                          ("paired", "Paired comparisons"),
-                                                          ("episodes", "Episodes"), ("provenance", "Provenance")))
+    body = "".join(sections)
+    nav = "".join(f'<a href="#{a}">{t}</a>' for a, t in (
+        ("tables", "Tables"), ("categories", "Categories"), ("figures", "Figures"), ("paired", "Paired comparisons"),
+        ("episodes", "Episodes"), ("scenes", "Side by side"), ("provenance", "Provenance")) if f'id="{a}"' in body)
     page = (f'<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8"><title>Report: {_esc(root.name)}</title>'
             f'<style>{CSS}</style></head><body><h1>Benchmark report: {_esc(root.name)}</h1>'
             f'<p>{len(df)} episodes ({n_err} errors), {df["config_hash"].nunique()} configurations, '
@@ -498,7 +508,7 @@ def write_page(df: pd.DataFrame, tables: dict, figures: dict, out, root, referen
             f'in percent of all episodes (an episode whose planner raised is a failure, ER), TTG and PL over '
             f'successes, the other metrics over the episodes without an error. Click a column header to sort. '
             f'Tables as CSV, Markdown and LaTeX in <a href="tables/comparison.csv">tables/</a>.</p>'
-            f'<nav>{nav}</nav>' + "".join(sections)
+            f'<nav>{nav}</nav>' + body
             + f'<script>{SORT_JS}</script></body></html>\n')
     path = out / PAGE_NAME
     path.write_text(page, encoding="utf-8")

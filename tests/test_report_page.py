@@ -294,3 +294,15 @@ def test_the_sort_script_orders_numbers_and_text():
     assert out.returncode == 0, out.stderr
     # by value ascending (the NaN cell sorts by its text, after the numbers), then descending; by name
     assert out.stdout.split() == ["dbac", "cabd", "abcd", "asc"]
+
+
+def test_a_sweep_without_logs_lists_its_episodes(tmp_path):
+    root = tmp_path / "sweep"
+    write_job(root, "a", with_outcomes(fake_rows("a", "a", None, "random_crowd", 6, 1.0, 0.2), {2: "collision"}))
+    write_job(root, "b", fake_rows("b", "b", None, "random_crowd", 6, 1.0, 0.2, seed=1))
+    page = R.write_report(root, n_boot=50, scenes=[("random_crowd", 2)])["page_html"]
+    text = page.read_text(encoding="utf-8")
+    assert "No episode logs are stored for this sweep" in text and "<img loading" not in text
+    assert "No stored episode log for random_crowd #2." in text
+    assert 'href="#figures"' in text and 'href="#categories"' not in text  # one category: no breakdown table
+    assert not list((page.parent / "episodes").rglob("*.gif"))
