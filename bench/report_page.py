@@ -417,6 +417,8 @@ def write_page(df: pd.DataFrame, tables: dict, figures: dict, out, root, referen
     page's path and a dict with the seconds each part took (``"timings"``) and the numbers of images
     drawn and reused (``"images"``).
     """
+    if int(max_episodes) < 0:
+        raise ValueError(f"max_episodes must be >= 0, got {max_episodes!r}")
     t0 = time.perf_counter()
     out, root = Path(out), Path(root)
     out.mkdir(parents=True, exist_ok=True)

@@ -108,7 +108,8 @@ def make_sweep(root):
 
 
 def build(root, **kw):
-    paths = R.write_report(root, n_boot=N_BOOT, max_episodes=5, reference="sfm", **kw)
+    kw = {"max_episodes": 5, "reference": "sfm", **kw}
+    paths = R.write_report(root, n_boot=N_BOOT, **kw)
     page = paths["page_html"]
     parser = Page()
     parser.feed(page.read_text(encoding="utf-8"))
@@ -306,3 +307,24 @@ def test_a_sweep_without_logs_lists_its_episodes(tmp_path):
     assert "No stored episode log for random_crowd #2." in text
     assert 'href="#figures"' in text and 'href="#categories"' not in text  # one category: no breakdown table
     assert not list((page.parent / "episodes").rglob("*.gif"))
+
+
+def test_the_page_of_a_real_sweep_with_logs(tmp_path):
+    """Two evaluator jobs with run.save_logs=true: the page draws every shown episode from the logs the
+    evaluator wrote and reads the provenance the evaluator recorded."""
+    from bench.evaluate import evaluate
+    from tests.helpers import job_cfg
+
+    root = tmp_path / "sweep"
+    for label, speed in (("slow", 0.6), ("fast", 1.2)):
+        cfg = job_cfg(suite="geometric", stop=3, speed=speed)
+        cfg.run.save_logs = True
+        cfg.label = label
+        evaluate(cfg, root / label, overrides=[f"planner.speed={speed}", "suite=geometric"])
+    page, parsed = build(root, reference=None)
+    gifs = sorted(p.relative_to(page.parent).as_posix() for p in (page.parent / "episodes").rglob("*.gif"))
+    assert len(gifs) == 6 and all(g in parsed.links for g in gifs)
+    assert len(list((page.parent / "scenes").glob("geometric_*.png"))) == 3
+    prov = {r[0][1]: [c[1] for c in r] for r in parsed.tables["table-provenance"]["rows"]}
+    assert prov["fast"][6] == "python -m bench.evaluate planner.speed=1.2 suite=geometric"
+    assert prov["fast"][7] != "not recorded" and prov["fast"][8].endswith("(1 run(s))")
