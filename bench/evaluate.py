@@ -288,12 +288,15 @@ def evaluate(cfg: DictConfig, output_dir, planner=None, overrides: Optional[list
                 flush_cost = last_flush - t_flush
     finally:
         store.close()
-        from bench.provenance import record_run
-
-        record_run(output_dir, overrides if overrides is not None else sys.argv[1:], started,
-                   time.monotonic() - t_start, n_new, commit, getattr(planner, "checkpoint", None), fingerprint)
         if progress is not None:
             progress.close()
+        from bench.provenance import record_run
+
+        try:  # a provenance line that cannot be written must not hide the stored episodes or the job's error
+            record_run(output_dir, overrides if overrides is not None else sys.argv[1:], started,
+                       time.monotonic() - t_start, n_new, commit, getattr(planner, "checkpoint", None), fingerprint)
+        except OSError as exc:
+            print(f"[{label}] could not record the run in {output_dir}: {exc}", file=sys.stderr)
     df = store.dataframe()
     print(summary_line(df, label, suite, output_dir, n_new))
     mine = df[df["index"].isin(indices)] if len(df) else df
