@@ -216,6 +216,13 @@ def _ranks(table: pd.DataFrame, metric: str, direction: str, within: list[str]) 
     return ranks
 
 
+def best_ranks(table: pd.DataFrame) -> dict[str, np.ndarray]:
+    """Per metric of the table's ``attrs["best"]``: 0 for the best displayed value, 1 for the second best,
+    -1 otherwise (the marks of :func:`to_markdown` and :func:`to_latex`)."""
+    within = [k for k in table.attrs.get("best_within", []) if k in table.columns]
+    return {m: _ranks(table, m, d, within) for m, d in table.attrs.get("best", {}).items()}
+
+
 def _cells(table: pd.DataFrame, metric: str, ci: bool) -> list[str]:
     d = _decimals(metric)
     out = []

@@ -33,7 +33,7 @@ import pandas as pd
 
 from bench.compare import COMPARE_METRICS, comparison_against
 from bench.provenance import job_provenance, sweep_command
-from bench.report import KEY_DISPLAY, METRIC_DISPLAY, episode_log_path
+from bench.report import KEY_DISPLAY, METRIC_DISPLAY, best_ranks, episode_log_path
 
 #: Order in which a planner's failures are shown (an error first: it says most about the planner's code).
 FAILURE_ORDER = {"error": 0, "collision": 1, "collision_map": 2, "timeout": 3}
@@ -68,6 +68,7 @@ th, td { border: 1px solid #ddd; padding: 2px 6px; text-align: right; vertical-a
 th { background: #f3f3f3; cursor: pointer; } th.key, td.key { text-align: left; }
 th[data-dir=asc]::after { content: " \\25B2"; } th[data-dir=desc]::after { content: " \\25BC"; }
 .ci { color: #777; font-size: 0.85em; } .sig { font-weight: bold; } .note { color: #555; font-size: 0.9em; }
+.best { font-weight: bold; } .second { text-decoration: underline; }
 .gallery { display: flex; flex-wrap: wrap; gap: 8px; }
 .card { border: 1px solid #ddd; padding: 4px; width: 170px; font-size: 0.75em; }
 .card img { width: 160px; height: 160px; display: block; }
@@ -139,16 +140,19 @@ def _rel(path: Path, out: Path) -> str:
 # --- tables ------------------------------------------------------------------------------------
 def table_html(table: pd.DataFrame, name: str, label_links: Optional[dict] = None) -> str:
     """A sortable HTML table of a :mod:`bench.report` table frame: its key columns, each displayed metric
-    (mean, and its 95 % interval on a second line and in the cell's title) and the counts.  Every cell has
-    ``data-v`` (the CSV value, for sorting and for checks) and every header ``data-col`` (the CSV column)."""
+    (mean, and its 95 % interval on a second line and in the cell's title; the best value in bold, the
+    second best underlined, as in the Markdown and LaTeX tables) and the counts.  Every cell has ``data-v``
+    (the CSV value, for sorting and for checks) and every header ``data-col`` (the CSV column)."""
     keys, metrics = list(table.attrs["keys"]), list(table.attrs["metrics"])
     counts = [c for c in ("n_episodes", "n_errors", "n_faults") if c in table.columns]
     count_names = {"n_episodes": "N", "n_errors": "Errors", "n_faults": "Faults"}
     head = "".join(f'<th class="key" data-col="{_esc(k)}">{_esc(KEY_DISPLAY.get(k, k))}</th>' for k in keys)
     head += "".join(f'<th data-col="{_esc(m)}">{_esc(METRIC_DISPLAY.get(m, (m,))[0])}</th>' for m in metrics)
     head += "".join(f'<th data-col="{c}">{count_names[c]}</th>' for c in counts)
+    ranks = best_ranks(table)
+    mark = {0: ' class="best"', 1: ' class="second"'}
     rows = []
-    for _, r in table.iterrows():
+    for i, (_, r) in enumerate(table.iterrows()):
         cells = []
         for k in keys:
             text = _esc(fmt_key(k, r[k]))
@@ -163,7 +167,8 @@ def table_html(table: pd.DataFrame, name: str, label_links: Optional[dict] = Non
             interval = f"[{fmt_number(lo, d)}, {fmt_number(hi, d)}]" if np.isfinite(lo) and np.isfinite(hi) else ""
             title = f' title="95 % CI {interval}"' if interval else ""
             ci = f'<br><span class="ci">{interval}</span>' if interval else ""
-            cells.append(f'<td data-v="{float(v)!r}"{title}>{fmt_number(v, d)}{ci}</td>')
+            cls = mark.get(int(ranks[m][i]), "") if m in ranks else ""
+            cells.append(f'<td data-v="{float(v)!r}"{cls}{title}>{fmt_number(v, d)}{ci}</td>')
         for c in counts:
             cells.append(f'<td data-v="{int(r[c])}">{int(r[c])}</td>')
         rows.append("<tr>" + "".join(cells) + "</tr>")

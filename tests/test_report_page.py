@@ -25,7 +25,8 @@ TRACEBACK = "Traceback (most recent call last):\n  File \"planner.py\", line 3\n
 
 
 class Page(HTMLParser):
-    """The tables (id -> header data-col list, rows of (data-v, text) cells), every href/src, the <pre> texts."""
+    """The tables (id -> header data-col list, rows of (data-v, text, class) cells), every href/src, the <pre>
+    texts."""
 
     def __init__(self):
         super().__init__()
@@ -45,7 +46,7 @@ class Page(HTMLParser):
         elif tag == "tr" and self._table is not None:
             self._row = []
         elif tag == "td" and self._row is not None:
-            self._cell = [a.get("data-v"), ""]
+            self._cell = [a.get("data-v"), "", a.get("class")]
         elif tag == "br" and self._cell is not None:
             self._cell[1] += "\n"
         elif tag == "pre":
@@ -139,7 +140,7 @@ def test_every_table_cell_is_the_csv_cell(built):
         assert len(table["rows"]) == len(csv) > 0, name
         for r, cells in enumerate(table["rows"]):
             assert len(cells) == len(table["cols"])
-            for col, (data_v, text) in zip(table["cols"], cells):
+            for col, (data_v, text, _) in zip(table["cols"], cells):
                 value = csv[col].iloc[r]
                 if col in R.METRIC_DISPLAY:
                     d = R.METRIC_DISPLAY[col][1]
@@ -159,6 +160,10 @@ def test_every_table_cell_is_the_csv_cell(built):
                   pd.read_csv(sweep / "report" / "tables" / "comparison.csv")["er"]))
     assert sr["sfm"] == pytest.approx(100.0 / 12)  # ER beside SR/TR/CR: one error in 12
     assert "er" in parsed.tables["table-comparison"]["cols"]
+    table = parsed.tables["table-comparison"]
+    sr = table["cols"].index("sr")
+    marks = {row[0][1]: row[sr][2] for row in table["rows"]}  # best bold, second underlined, ties share
+    assert marks == {"orca": "best", "sfm": "second", "sogudiff (prox=-1)": "second"}
 
 
 def test_every_link_resolves_and_nothing_is_external(built):
