@@ -203,14 +203,18 @@ def sim_config(env_cfg) -> SimConfig:
 
 
 # -- the job -------------------------------------------------------------------------------------
-def evaluate(cfg: DictConfig, output_dir, planner=None) -> pd.DataFrame:
-    """Run one evaluation job; returns the job's episode table (stored rows included)."""
+def evaluate(cfg: DictConfig, output_dir, planner=None, overrides: Optional[list[str]] = None) -> pd.DataFrame:
+    """Run one evaluation job; returns the job's episode table (stored rows included).
+
+    Each run appends its provenance (``overrides``, the job's command-line overrides; wall time, machine,
+    commit, checkpoint) to ``<output_dir>/runs.jsonl`` (:func:`bench.provenance.record_run`)."""
     from hydra.utils import instantiate
 
     from bench.runner import run_episodes
     from bench.store import ResultStore, config_hash
     from envs.scenarios import get_scene
 
+    started, t_start = time.time(), time.monotonic()
     suite, indices = suite_indices(cfg.suite)
     validate_planner_config(cfg.planner)
     style = planner_style(cfg.planner)
@@ -286,6 +290,13 @@ def evaluate(cfg: DictConfig, output_dir, planner=None) -> pd.DataFrame:
         store.close()
         if progress is not None:
             progress.close()
+        from bench.provenance import record_run
+
+        try:  # a provenance line that cannot be written must not hide the stored episodes or the job's error
+            record_run(output_dir, overrides if overrides is not None else sys.argv[1:], started,
+                       time.monotonic() - t_start, n_new, commit, getattr(planner, "checkpoint", None), fingerprint)
+        except OSError as exc:
+            print(f"[{label}] could not record the run in {output_dir}: {exc}", file=sys.stderr)
     df = store.dataframe()
     print(summary_line(df, label, suite, output_dir, n_new))
     mine = df[df["index"].isin(indices)] if len(df) else df
@@ -357,7 +368,8 @@ def _hydra_main():
     @hydra.main(version_base="1.3", config_path="pkg://conf", config_name="evaluate")
     def app(cfg: DictConfig):
         skip_final_collection()
-        evaluate(cfg, HydraConfig.get().runtime.output_dir)
+        hc = HydraConfig.get()
+        evaluate(cfg, hc.runtime.output_dir, overrides=list(hc.overrides.task))
 
     return app
 
