@@ -12,6 +12,13 @@ recorded *before* the t-th action is applied, index T is the final state.
   ``global_time = T * dt``.  Both are NaN unless the episode succeeded.
 * The robot velocity at t is ``v_t * (cos theta_t, sin theta_t)``; a pedestrian's
   velocity at t is ``ped_velocities[t]``.
+* A pedestrian that is not in the scene at t (``EpisodeLog.ped_active[t, j]``
+  False: a recorded pedestrian before it enters or after it leaves) does not exist
+  for the metrics at that step: it is no one's nearest pedestrian (MeanD averages
+  over the steps with someone in the scene), intrudes nowhere, has no TTC or
+  corridor, has its PSB closest approach among the steps it is in the scene, and a
+  pair is a GSR group when together on more than half of the steps where both are
+  in the scene.  Without the mask (``None``) everyone is always present.
 
 Hall's proxemic thresholds (from feet): intimate 1.5 ft = 0.4572 m,
 personal 4 ft = 1.2192 m, social 12 ft = 3.6576 m.
@@ -152,6 +159,22 @@ def _pre_action(log: EpisodeLog):
     return robot_pos, robot_vel, ped_pos, ped_vel
 
 
+def _pre_action_active(log: EpisodeLog) -> np.ndarray | None:
+    """``ped_active`` over the T pre-action states (T, N), or None when the log has no mask (all present)."""
+    if log.ped_active is None:
+        return None
+    T = _check_log(log)
+    active = np.asarray(log.ped_active, dtype=bool)
+    if active.shape != np.shape(log.ped_positions)[:2]:
+        raise ValueError(f"EpisodeLog.ped_active: expected shape {np.shape(log.ped_positions)[:2]}, got {active.shape}")
+    return active[:T]
+
+
+def _masked(values: np.ndarray, active: np.ndarray | None, fill: float) -> np.ndarray:
+    """``values`` (T, N) with ``fill`` where a pedestrian is not in the scene."""
+    return values if active is None else np.where(active, values, fill)
+
+
 def _distances(robot_pos: np.ndarray, ped_pos: np.ndarray) -> np.ndarray:
     """Centre-to-centre robot-pedestrian distances (T, N)."""
     return np.linalg.norm(ped_pos - robot_pos[:, None, :], axis=2)
@@ -208,7 +231,9 @@ def mean_min_distance(log: EpisodeLog) -> float:
     robot_pos, _, ped_pos, _ = _pre_action(log)
     if ped_pos.shape[0] == 0 or ped_pos.shape[1] == 0:
         return float("nan")
-    return float(np.mean(_distances(robot_pos, ped_pos).min(axis=1)))
+    nearest = _masked(_distances(robot_pos, ped_pos), _pre_action_active(log), np.inf).min(axis=1)
+    nearest = nearest[np.isfinite(nearest)]  # steps with nobody in the scene have no nearest pedestrian
+    return float(np.mean(nearest)) if nearest.size else float("nan")
 
 
 def personal_space_intrusion(log: EpisodeLog) -> float:
@@ -221,7 +246,8 @@ def personal_space_intrusion(log: EpisodeLog) -> float:
         return float("nan")
     if ped_pos.shape[1] == 0:
         return 0.0
-    return float(np.mean(_distances(robot_pos, ped_pos).min(axis=1) < HALL_PERSONAL))
+    d = _masked(_distances(robot_pos, ped_pos), _pre_action_active(log), np.inf)
+    return float(np.mean(d.min(axis=1) < HALL_PERSONAL))
 
 
 def passing_side_bias(log: EpisodeLog) -> float:
@@ -239,7 +265,7 @@ def passing_side_bias(log: EpisodeLog) -> float:
     T, N = ped_pos.shape[:2]
     if T == 0 or N == 0:
         return float("nan")
-    d = _distances(robot_pos, ped_pos)
+    d = _masked(_distances(robot_pos, ped_pos), _pre_action_active(log), np.inf)
     t_star = np.argmin(d, axis=0)  # (N,)
     j = np.arange(N)
     d_star = d[t_star, j]
@@ -295,6 +321,7 @@ def ttc_infraction_rate(log: EpisodeLog) -> float:
     if N == 0:
         return 0.0
     ttc = time_to_contact(ped_pos - robot_pos[:, None, :], ped_vel - robot_vel[:, None, :])
+    ttc = _masked(ttc, _pre_action_active(log), np.inf)
     return float(np.mean(ttc.min(axis=1) < TTC_THRESHOLD))
 
 
@@ -320,15 +347,17 @@ def path_cutoff_rate(log: EpisodeLog) -> float:
     s_par = np.einsum("tni,tni->tn", rel, u)
     perp = np.abs(rel[..., 0] * u[..., 1] - rel[..., 1] * u[..., 0])
     inside = moving & (s_par >= 0.0) & (s_par <= speed * CUTOFF_HORIZON) & (perp < HALL_INTIMATE)
+    inside = _masked(inside, _pre_action_active(log), False)
     return float(np.mean(inside.any(axis=1)))
 
 
-def group_pairs(ped_pos: np.ndarray, ped_vel: np.ndarray) -> np.ndarray:
+def group_pairs(ped_pos: np.ndarray, ped_vel: np.ndarray, active: np.ndarray | None = None) -> np.ndarray:
     """Pedestrian pairs (i < j) that form a group, as an array (G, 2).
 
     A pair is "together" at a step when ||p_i - p_j|| < D_soc = 3.6576 m and
     ||v_i - v_j|| <= 0.67 m/s, and a group when together on more than 50 % of
-    the steps.  Groups are found from motion, not from ``ped_group_ids``.
+    the steps (with ``active`` (T, N): of the steps where both are in the scene).
+    Groups are found from motion, not from ``ped_group_ids``.
     """
     T, N = ped_pos.shape[:2]
     if T == 0 or N < 2:
@@ -337,7 +366,12 @@ def group_pairs(ped_pos: np.ndarray, ped_vel: np.ndarray) -> np.ndarray:
     dist = np.linalg.norm(ped_pos[:, i] - ped_pos[:, j], axis=2)
     dvel = np.linalg.norm(ped_vel[:, i] - ped_vel[:, j], axis=2)
     together = (dist < HALL_SOCIAL) & (dvel <= GROUP_MAX_SPEED_DIFF)
-    keep = together.mean(axis=0) > GROUP_MIN_TOGETHER
+    if active is None:
+        keep = together.mean(axis=0) > GROUP_MIN_TOGETHER
+    else:
+        both = (active[:, i] & active[:, j]).sum(axis=0)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            keep = (both > 0) & ((together & active[:, i] & active[:, j]).sum(axis=0) / both > GROUP_MIN_TOGETHER)
     return np.stack([i[keep], j[keep]], axis=1)
 
 
@@ -350,7 +384,8 @@ def group_split_rate(log: EpisodeLog) -> float:
     point has no segment and is never split.
     """
     robot_pos, _, ped_pos, ped_vel = _pre_action(log)
-    pairs = group_pairs(ped_pos, ped_vel)
+    active = _pre_action_active(log)
+    pairs = group_pairs(ped_pos, ped_vel, active)
     if len(pairs) == 0:
         return float("nan")
     a = ped_pos[:, pairs[:, 0]]  # (T, G, 2)
@@ -362,6 +397,8 @@ def group_split_rate(log: EpisodeLog) -> float:
         u = np.einsum("tgi,tgi->tg", rel, seg) / np.where(valid, length2, 1.0)
     dist = np.linalg.norm(rel - u[..., None] * seg, axis=2)
     split = valid & (u >= 0.0) & (u <= 1.0) & (dist < HALL_PERSONAL)
+    if active is not None:  # a group splits only while both members are in the scene
+        split &= active[:, pairs[:, 0]] & active[:, pairs[:, 1]]
     return float(np.mean(split.any(axis=1)))
 
 
@@ -412,13 +449,17 @@ def episode_metrics(log: EpisodeLog) -> dict[str, float]:
     the log is validated once and the six social metrics come from one compiled
     pass (:mod:`bench.metrics_kernel`).
     """
-    from bench.metrics_kernel import social_metrics
+    from bench.metrics_kernel import social_metrics, social_metrics_active
 
     flags = outcome_flags(log)
     robot_pos, robot_vel, ped_pos, ped_vel = (np.ascontiguousarray(a) for a in _pre_action(log))
-    social = social_metrics(robot_pos, robot_vel, ped_pos, ped_vel, HALL_INTIMATE, HALL_PERSONAL, HALL_SOCIAL,
-                            PSB_MIN_SPEED, math.cos(PSB_MAX_ANGLE), TTC_THRESHOLD, CUTOFF_HORIZON, CUTOFF_MIN_SPEED,
-                            GROUP_MAX_SPEED_DIFF, GROUP_MIN_TOGETHER)
+    args = (HALL_INTIMATE, HALL_PERSONAL, HALL_SOCIAL, PSB_MIN_SPEED, math.cos(PSB_MAX_ANGLE), TTC_THRESHOLD,
+            CUTOFF_HORIZON, CUTOFF_MIN_SPEED, GROUP_MAX_SPEED_DIFF, GROUP_MIN_TOGETHER)
+    active = _pre_action_active(log)
+    if active is None:
+        social = social_metrics(robot_pos, robot_vel, ped_pos, ped_vel, *args)
+    else:
+        social = social_metrics_active(robot_pos, robot_vel, ped_pos, ped_vel, np.ascontiguousarray(active), *args)
     latency_median, latency_p95 = planner_latency(log)
     success = flags["success"]
     out = {k: float(v) for k, v in flags.items()}

@@ -50,8 +50,20 @@ def first_non_finite(robot_states, ped_positions, ped_velocities, actions):
 def social_metrics(robot_pos, robot_vel, ped_pos, ped_vel, d_int, d_per, d_soc, psb_min_speed, psb_cos,
                    ttc_threshold, cutoff_horizon, cutoff_min_speed, group_max_dv, group_min_together):
     """(MeanD, PSI, PSB, TCR, PCR, GSR) of the T pre-action states: ``robot_pos``/``robot_vel`` (T, 2),
-    ``ped_pos``/``ped_vel`` (T, N, 2), finite float64 (ValueError otherwise).  Formulas: the docstrings of
-    :mod:`bench.metrics`."""
+    ``ped_pos``/``ped_vel`` (T, N, 2), finite float64 (ValueError otherwise), every pedestrian present at
+    every step.  Formulas: the docstrings of :mod:`bench.metrics`."""
+    active = np.ones((ped_pos.shape[0], ped_pos.shape[1]), np.bool_)
+    return social_metrics_active(robot_pos, robot_vel, ped_pos, ped_vel, active, d_int, d_per, d_soc,
+                                 psb_min_speed, psb_cos, ttc_threshold, cutoff_horizon, cutoff_min_speed,
+                                 group_max_dv, group_min_together)
+
+
+@njit(cache=True)
+def social_metrics_active(robot_pos, robot_vel, ped_pos, ped_vel, active, d_int, d_per, d_soc, psb_min_speed,
+                          psb_cos, ttc_threshold, cutoff_horizon, cutoff_min_speed, group_max_dv,
+                          group_min_together):
+    """:func:`social_metrics` with ``active`` (T, N) bool: pedestrian j exists at step t only where
+    ``active[t, j]`` (the rules of :mod:`bench.metrics` for pedestrians that enter and leave)."""
     T = robot_pos.shape[0]
     N = ped_pos.shape[1]
     nan = np.nan
@@ -70,6 +82,7 @@ def social_metrics(robot_pos, robot_vel, ped_pos, ped_vel, d_int, d_per, d_soc, 
 
     # MeanD, PSI, TCR, PCR: one pass over (t, j); PSB needs the per-pedestrian closest approach
     sum_min = 0.0
+    n_mean = 0
     n_psi = 0
     n_tcr = 0
     n_pcr = 0
@@ -83,6 +96,8 @@ def social_metrics(robot_pos, robot_vel, ped_pos, ped_vel, d_int, d_per, d_soc, 
         ttc_min = np.inf
         inside_any = False
         for j in range(N):
+            if not active[t, j]:
+                continue
             px, py = ped_pos[t, j, 0], ped_pos[t, j, 1]
             vx, vy = ped_vel[t, j, 0], ped_vel[t, j, 1]
             dx, dy = px - rx, py - ry
@@ -114,14 +129,16 @@ def social_metrics(robot_pos, robot_vel, ped_pos, ped_vel, d_int, d_per, d_soc, 
                 perp = abs(qx * uy - qy * ux)
                 if s_par >= 0.0 and s_par <= speed * cutoff_horizon and perp < d_int:
                     inside_any = True
-        sum_min += dmin
+        if dmin < np.inf:
+            sum_min += dmin
+            n_mean += 1
         if dmin < d_per:
             n_psi += 1
         if ttc_min < ttc_threshold:
             n_tcr += 1
         if inside_any:
             n_pcr += 1
-    mean_d = sum_min / T
+    mean_d = sum_min / n_mean if n_mean > 0 else nan
     psi = n_psi / T
     tcr = n_tcr / T
     pcr = n_pcr / T
@@ -159,14 +176,18 @@ def social_metrics(robot_pos, robot_vel, ped_pos, ped_vel, d_int, d_per, d_soc, 
     for i in range(N):
         for j in range(i + 1, N):
             together = 0
+            both = 0
             for t in range(T):
+                if not (active[t, i] and active[t, j]):
+                    continue
+                both += 1
                 dx = ped_pos[t, i, 0] - ped_pos[t, j, 0]
                 dy = ped_pos[t, i, 1] - ped_pos[t, j, 1]
                 ex = ped_vel[t, i, 0] - ped_vel[t, j, 0]
                 ey = ped_vel[t, i, 1] - ped_vel[t, j, 1]
                 if math.sqrt(dx * dx + dy * dy) < d_soc and math.sqrt(ex * ex + ey * ey) <= group_max_dv:
                     together += 1
-            if together / T > group_min_together:
+            if both > 0 and together / both > group_min_together:
                 pi[k] = i
                 pj[k] = j
                 k += 1
@@ -177,6 +198,8 @@ def social_metrics(robot_pos, robot_vel, ped_pos, ped_vel, d_int, d_per, d_soc, 
     for t in range(T):
         rx, ry = robot_pos[t, 0], robot_pos[t, 1]
         for g in range(n_groups):
+            if not (active[t, pi[g]] and active[t, pj[g]]):
+                continue
             ax, ay = ped_pos[t, pi[g], 0], ped_pos[t, pi[g], 1]
             sx, sy = ped_pos[t, pj[g], 0] - ax, ped_pos[t, pj[g], 1] - ay
             length2 = sx * sx + sy * sy

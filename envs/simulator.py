@@ -18,6 +18,12 @@ Semantics follow CrowdNav and the paper's environment:
 
 A pedestrian whose next position would come within ``radius + cell/2`` of an
 occupied cell centre is stopped for that step (the original's wall guard).
+
+A scene with recorded tracks (``Scene.tracks``) moves its pedestrians with the
+crowd model of :mod:`envs.replay` instead (replayed or ORCA agents seeded from the
+recording); its pedestrians enter and leave during the episode.  ``ped_active``
+says who is in the scene: only those are observed, collide with the robot and
+appear in the log's ``ped_active`` mask.
 """
 
 from __future__ import annotations
@@ -30,6 +36,7 @@ import numpy as np
 
 from envs.geometry import segment_point_distance, swept_min_distance
 from envs.orca import Obstacles, OrcaParams, orca_velocities, preferred_velocities
+from envs.replay import make_crowd
 from envs.robot import enforce_limits, unicycle_step
 from envs.types import EpisodeLog, Observation, Outcome, RobotLimits, Scene
 from envs.validation import check_fields
@@ -101,6 +108,8 @@ class CrowdSim:
             self._obstacles = None
             self._cell_centres = np.zeros((0, 2))
         self._crop_offsets = self._make_crop_offsets()
+        self._crowd = make_crowd(scene, config.dt, config.max_steps + 1, config.orca, config.robot_visible,
+                                 config.limits.v_max, self._obstacles)
         self.reset()
 
     # -- state --------------------------------------------------------------------------
@@ -108,13 +117,18 @@ class CrowdSim:
         sc = self.scene
         self.robot = np.array([sc.robot_start[0], sc.robot_start[1], sc.robot_start[2], sc.robot_speed,
                                sc.robot_omega], dtype=np.float64)
-        self.ped_pos = sc.ped_positions.copy()
-        self.ped_vel = sc.ped_velocities.copy()
+        if self._crowd is None:
+            self.ped_pos = sc.ped_positions.copy()
+            self.ped_vel = sc.ped_velocities.copy()
+            self.ped_active = np.ones(sc.num_pedestrians, dtype=bool)
+        else:
+            self.ped_pos, self.ped_vel, self.ped_active = self._crowd.reset()
         self.step_count = 0
         self.outcome = Outcome.RUNNING
         self._robot_hist = [self.robot.copy()]
         self._pos_hist = [self.ped_pos.copy()]
         self._vel_hist = [self.ped_vel.copy()]
+        self._active_hist = [self.ped_active.copy()]
         self._actions: list[tuple[float, float]] = []
         self._applied: list[tuple[float, float]] = []
         self._latency: list[float] = []
@@ -159,7 +173,11 @@ class CrowdSim:
         n = self.ped_pos.shape[0]
         if n:
             d = np.linalg.norm(self.ped_pos - self.robot[:2], axis=1)
-            order = np.argsort(d, kind="stable")[:P]
+            if self._crowd is not None:  # only the pedestrians in the scene are seen
+                d = np.where(self.ped_active, d, np.inf)
+                order = np.argsort(d, kind="stable")[:min(P, int(self.ped_active.sum()))]
+            else:
+                order = np.argsort(d, kind="stable")[:P]
             k = order.shape[0]
             peds[:k, :2] = self.ped_pos[order]
             peds[:k, 2:] = self.ped_vel[order]
@@ -211,9 +229,15 @@ class CrowdSim:
         v_a, w_a = enforce_limits(v, omega, self.robot[3], self.robot[4], dt, cfg.limits)
         start_time = self.time
 
-        new_vel = self._pedestrian_velocities()
-        new_pos = self.ped_pos + new_vel * dt
-        if self._occ is not None and new_pos.shape[0]:
+        if self._crowd is None:
+            new_vel = self._pedestrian_velocities()
+            new_pos = self.ped_pos + new_vel * dt
+            new_active = self.ped_active
+        else:
+            new_pos, new_vel, new_active = self._crowd.advance(self.step_count, self.ped_pos, self.ped_vel,
+                                                               self.ped_active, self.robot)
+        if self._occ is not None and new_pos.shape[0] and not (self._crowd is not None and
+                                                                 self.scene.tracks.mode == "replay"):
             half = 0.5 * self._occ.resolution
             for i in range(new_pos.shape[0]):
                 near = self._near_cells(new_pos[i], new_pos[i], self.scene.ped_radii[i] + half)
@@ -230,6 +254,8 @@ class CrowdSim:
         if self.ped_pos.shape[0]:
             dmin = swept_min_distance(self.robot[:2], new_robot[:2], self.ped_pos, new_pos)
             sep = dmin - (self.scene.ped_radii + self.scene.robot_radius)
+            if self._crowd is not None:  # who is in the scene at the start or the end of the step
+                sep = np.where(self.ped_active | new_active, sep, np.inf)
             min_sep = float(np.min(sep))
             collided = bool(np.any(sep < 0.0))
         map_collided = False
@@ -254,11 +280,13 @@ class CrowdSim:
         self.robot = new_robot
         self.ped_pos = new_pos
         self.ped_vel = new_vel
+        self.ped_active = new_active
         self.step_count += 1
         self.outcome = outcome
         self._robot_hist.append(self.robot.copy())
         self._pos_hist.append(self.ped_pos.copy())
         self._vel_hist.append(self.ped_vel.copy())
+        self._active_hist.append(self.ped_active.copy())
         self._actions.append((v, omega))
         self._applied.append((v_a, w_a))
         self._latency.append(float(latency))
@@ -294,5 +322,6 @@ class CrowdSim:
             applied_actions=np.asarray(self._applied, dtype=np.float64).reshape(T, 2),
             outcome=self.outcome, planner_latency=np.asarray(self._latency, dtype=np.float64),
             category=sc.category, suite=sc.suite, index=sc.index, seed=sc.seed, has_map=self._occ is not None,
-            error=getattr(self, "_error", ""), extras=extras)
+            error=getattr(self, "_error", ""), extras=extras,
+            ped_active=None if self._crowd is None else np.asarray(self._active_hist, dtype=bool).reshape(T + 1, n))
 

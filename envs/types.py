@@ -3,8 +3,11 @@
 Everything here is a plain dataclass over numpy arrays:
 
 * :class:`OccupancyMap` - a static occupancy grid in the world frame.
+* :class:`PedestrianTracks` - recorded pedestrian tracks (e.g. ETH/UCY) that a
+  scene's pedestrians replay or are seeded from.
 * :class:`Scene` - everything that determines an episode (robot start and goal,
-  pedestrians, optional map, provenance tags).  Validated on construction.
+  pedestrians, optional map, optional recorded tracks, provenance tags).
+  Validated on construction.
 * :class:`Observation` - what a planner sees at one step.
 * :class:`EpisodeLog` - the recorded episode from which every metric is computed.
 
@@ -152,6 +155,84 @@ class OccupancyMap:
         return rects
 
 
+#: How the pedestrians of a scene with recorded tracks move (:class:`PedestrianTracks`).
+TRACK_MODES = ("replay", "orca_seeded")
+
+
+@dataclass(frozen=True, eq=False)
+class PedestrianTracks:
+    """Recorded pedestrian tracks sampled every ``sample_dt`` seconds from the episode start.
+
+    ``positions[k, j]`` is pedestrian j at time ``k * sample_dt``; j is present in
+    the samples ``first[j] .. last[j]`` (one unbroken run) and its entries outside
+    that run repeat the nearest recorded sample (they keep the arrays finite and
+    are never used as a position).  ``ids`` are the pedestrians' ids in the
+    source recording.  ``mode`` says how the simulator moves them:
+
+    * ``"replay"``: each pedestrian follows its recorded track (linear
+      interpolation between samples), appears at its first and leaves at its last
+      sample, and ignores the robot and everyone else (non-reactive);
+    * ``"orca_seeded"``: each pedestrian becomes an ORCA agent at its first sample,
+      heading to the scene's ``ped_goals`` at its ``ped_pref_speeds``, and leaves
+      once it is at its goal and its recorded last sample has passed.
+    """
+
+    sample_dt: float
+    positions: np.ndarray  # (K, N, 2)
+    first: np.ndarray  # (N,) int
+    last: np.ndarray  # (N,) int
+    ids: np.ndarray  # (N,) int
+    mode: str = "replay"
+
+    def __post_init__(self):
+        check_number(self.sample_dt, "PedestrianTracks.sample_dt")
+        pos = np.asarray(self.positions, dtype=np.float64)
+        if pos.ndim != 3 or pos.shape[2] != 2 or pos.shape[0] < 1:
+            raise ValueError(f"PedestrianTracks.positions: expected shape (K >= 1, N, 2), got {pos.shape}")
+        if not np.all(np.isfinite(pos)):
+            raise ValueError("PedestrianTracks.positions must be finite")
+        K, n = pos.shape[:2]
+        ints = {}
+        for name in ("first", "last", "ids"):
+            arr = np.asarray(getattr(self, name)).reshape(-1)
+            if arr.shape != (n,) or (arr.size and not np.issubdtype(arr.dtype, np.integer)):
+                raise ValueError(f"PedestrianTracks.{name}: expected {n} integers, got {arr.dtype} {arr.shape}")
+            ints[name] = arr.astype(np.int64)
+        if np.any(ints["first"] < 0) or np.any(ints["last"] >= K) or np.any(ints["first"] > ints["last"]):
+            raise ValueError(f"PedestrianTracks.first/last must satisfy 0 <= first <= last < K = {K}")
+        if self.mode not in TRACK_MODES:
+            raise ValueError(f"PedestrianTracks.mode = {self.mode!r}: must be one of {TRACK_MODES}")
+        pos.setflags(write=False)
+        object.__setattr__(self, "positions", pos)
+        for name, arr in ints.items():
+            arr.setflags(write=False)
+            object.__setattr__(self, name, arr)
+
+    @property
+    def num_samples(self) -> int:
+        return int(self.positions.shape[0])
+
+    @property
+    def duration(self) -> float:
+        """Time of the last sample [s]."""
+        return (self.num_samples - 1) * self.sample_dt
+
+    def present(self) -> np.ndarray:
+        """``(K, N)`` bool: pedestrian j is recorded at sample k."""
+        k = np.arange(self.num_samples)[:, None]
+        return (k >= self.first[None, :]) & (k <= self.last[None, :])
+
+    def with_mode(self, mode: str) -> "PedestrianTracks":
+        return dataclasses.replace(self, mode=mode)
+
+    def same_as(self, other) -> bool:
+        return (isinstance(other, PedestrianTracks) and self.sample_dt == other.sample_dt and self.mode == other.mode
+                and all(np.array_equal(getattr(self, k), getattr(other, k))
+                        for k in ("positions", "first", "last", "ids"))
+                and self.positions.shape == other.positions.shape)
+
+
+
 @dataclass(frozen=True, eq=False)
 class Scene:
     """Everything that determines one episode.
@@ -160,6 +241,14 @@ class Scene:
     pedestrian outside any group; members of one walking or standing group share
     a non-negative id.  A standing pedestrian has zero velocity and its goal at
     its own position.
+
+    With ``tracks`` (:class:`PedestrianTracks`, N pedestrians) the pedestrians
+    come from a recording: ``ped_positions``/``ped_velocities`` are their states
+    at t = 0 (for one that appears later: its first recorded position, at rest),
+    ``ped_goals`` their last recorded positions and ``ped_pref_speeds`` their mean
+    recorded speeds.  Only the pedestrians present at t = 0 are checked against
+    the robot start, and recorded pedestrians may stand closer to each other than
+    their radii.
     """
 
     robot_start: np.ndarray  # (3,) x, y, theta
@@ -179,6 +268,7 @@ class Scene:
     index: int = -1
     seed: int = -1
     meta: dict = field(default_factory=dict)
+    tracks: Optional[PedestrianTracks] = None
 
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731
@@ -216,6 +306,11 @@ class Scene:
         for arr in (self.robot_start, self.goal, self.ped_positions, self.ped_velocities, self.ped_goals,
                     self.ped_pref_speeds, self.ped_radii, self.ped_group_ids):
             arr.setflags(write=False)
+        if self.tracks is not None:
+            if not isinstance(self.tracks, PedestrianTracks):
+                raise ValueError(f"Scene.tracks must be a PedestrianTracks or None, got {type(self.tracks).__name__}")
+            if self.tracks.positions.shape[1] != n:
+                raise ValueError(f"Scene.tracks holds {self.tracks.positions.shape[1]} pedestrians, the scene {n}")
         self._check_overlaps()
         self._check_map()
 
@@ -226,12 +321,14 @@ class Scene:
             return
         d = np.linalg.norm(self.ped_positions - rp, axis=1)
         clear = d - (self.ped_radii + self.robot_radius)
+        if self.tracks is not None:  # a recorded crowd: only who is there at t = 0, and no ped-ped check
+            clear = np.where(self.tracks.first == 0, clear, np.inf)
         if np.any(clear < 0):
             i = int(np.argmin(clear))
             raise ValueError(
                 f"Scene.ped_positions: pedestrian {i} at {self.ped_positions[i].tolist()} overlaps the robot start "
                 f"{rp.tolist()} (centre distance {d[i]:.3f} m < {self.ped_radii[i] + self.robot_radius:.3f} m)")
-        if self.num_pedestrians > 1:
+        if self.num_pedestrians > 1 and self.tracks is None:
             diff = self.ped_positions[:, None, :] - self.ped_positions[None, :, :]
             dd = np.linalg.norm(diff, axis=2)
             rr = self.ped_radii[:, None] + self.ped_radii[None, :]
@@ -268,6 +365,9 @@ class Scene:
             a, b = getattr(self, f.name), getattr(other, f.name)
             if isinstance(a, np.ndarray):
                 if a.shape != b.shape or not np.array_equal(a, b):
+                    return False
+            elif isinstance(a, PedestrianTracks) or isinstance(b, PedestrianTracks):
+                if not (isinstance(a, PedestrianTracks) and a.same_as(b)):
                     return False
             elif isinstance(a, OccupancyMap):
                 if not isinstance(b, OccupancyMap) or a.resolution != b.resolution or a.origin != b.origin \
@@ -341,6 +441,13 @@ class EpisodeLog:
     omega) the planner commanded at step t, ``applied_actions[t]`` what the
     environment executed after enforcing the limits.  ``ped_velocities[t]`` is the
     velocity each pedestrian had at time t (the one it used over step t-1).
+
+    ``ped_active[t, j]`` (T+1, N) is False while pedestrian j is not in the scene
+    (a recorded pedestrian before its first or after its last sample); its
+    position then repeats the nearest one it had in the scene, its velocity is
+    zero, and the metrics and drawings ignore it.  ``None`` (every log of a
+    scene without recorded tracks, and every log stored before the field
+    existed) means every pedestrian is present at every step.
     """
 
     dt: float
@@ -364,6 +471,7 @@ class EpisodeLog:
     faults: int = 0  # steps in which the planner caught an exception of its own and fell back (e.g. a stop)
     fault_message: str = ""  # the first such exception, "" when none
     extras: dict = field(default_factory=dict)
+    ped_active: Optional[np.ndarray] = None  # (T+1, N) bool; None = all present
 
     @property
     def num_steps(self) -> int:
@@ -378,7 +486,15 @@ class EpisodeLog:
         """Number of steps at which the environment had to clip the commanded action."""
         return int(np.sum(np.any(np.abs(self.actions - self.applied_actions) > 1e-9, axis=1)))
 
+    def active_mask(self) -> np.ndarray:
+        """``(T+1, N)`` bool: ``ped_active``, or all True when it is None."""
+        shape = np.shape(self.ped_positions)[:2]
+        if self.ped_active is None:
+            return np.ones(shape, dtype=bool)
+        return np.asarray(self.ped_active, dtype=bool).reshape(shape)
+
     def save_npz(self, path) -> None:
+        optional = {} if self.ped_active is None else {"ped_active": np.asarray(self.ped_active, dtype=bool)}
         np.savez_compressed(
             path, dt=self.dt, robot_states=self.robot_states, ped_positions=self.ped_positions,
             ped_velocities=self.ped_velocities, ped_radii=self.ped_radii, ped_group_ids=self.ped_group_ids,
@@ -386,7 +502,7 @@ class EpisodeLog:
             applied_actions=self.applied_actions, outcome=self.outcome.value,
             planner_latency=self.planner_latency, category=self.category, suite=self.suite,
             index=self.index, seed=self.seed, has_map=self.has_map, error=self.error, faults=self.faults,
-            fault_message=self.fault_message)
+            fault_message=self.fault_message, **optional)
 
     @classmethod
     def load_npz(cls, path) -> "EpisodeLog":
@@ -399,4 +515,5 @@ class EpisodeLog:
                 planner_latency=z["planner_latency"], category=str(z["category"]), suite=str(z["suite"]),
                 index=int(z["index"]), seed=int(z["seed"]), has_map=bool(z["has_map"]), error=str(z["error"]),
                 faults=int(z["faults"]) if "faults" in z else 0,
-                fault_message=str(z["fault_message"]) if "fault_message" in z else "")
+                fault_message=str(z["fault_message"]) if "fault_message" in z else "",
+                ped_active=z["ped_active"] if "ped_active" in z else None)

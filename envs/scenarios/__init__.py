@@ -18,24 +18,30 @@ name                      size     module
                                    on the robot's way, for the yield axis's demonstrations)
 ``group_encounters``      None     :mod:`envs.scenarios.style_encounters` (unbounded; a group
                                    on the robot's way, for the group axis's demonstrations)
+``eth_ucy``               500      :mod:`envs.scenarios.eth_ucy` (recorded ETH/UCY crowds,
+                                   100 episodes from each of eth, hotel, univ, zara1, zara2)
+``eth_ucy_<scene>``       100      one scene of ``eth_ucy`` (the same episodes)
+``eth_ucy[_<scene>]_orca`` 500/100 the same episodes with ORCA agents seeded from the recording
 ``yaml:<path>``           file     :mod:`envs.scenarios.yaml_suite` (a user's own scenes)
 ========================  =======  ======================================================
 
 The evaluator picks a suite with ``suite=<name>`` (``conf/suite/<name>.yaml``; the unbounded
 streams default to scenes 0-99) or ``suite=yaml:<path>``; ``docs/scenes.md`` describes the suites
-and the YAML format for users.
+and the YAML format for users.  The eth_ucy suite configs name the pedestrian mode
+(``suite.mode=replay|orca_seeded``); :func:`suite_with_mode` maps it to the registered name.
 """
 
 from __future__ import annotations
 
 from typing import Callable, Iterator, Optional
 
-from envs.scenarios import circle_crossing, encounters, geometric, random_crowd, style_encounters, training
+from envs.scenarios import circle_crossing, encounters, eth_ucy, geometric, random_crowd, style_encounters, training
 from envs.scenarios.common import check_index
 from envs.scenarios.yaml_suite import dump_yaml_suite, load_yaml_scene, load_yaml_suite, yaml_suite_size
 from envs.types import Scene
 
-__all__ = ["list_suites", "suite_size", "get_scene", "iter_scenes", "load_yaml_suite", "dump_yaml_suite"]
+__all__ = ["list_suites", "suite_size", "get_scene", "iter_scenes", "load_yaml_suite", "dump_yaml_suite",
+           "suite_with_mode"]
 
 YAML_PREFIX = "yaml:"
 
@@ -61,7 +67,22 @@ _SUITES: dict[str, tuple[Optional[int], Callable[[int], Scene]]] = {
     "training_encounters": (None, encounters.generate),
     "crossing_encounters": (None, style_encounters.generate_crossing),
     "group_encounters": (None, style_encounters.generate_group),
+    **{name: eth_ucy.make_generator(name) for name in eth_ucy.SUITES},
 }
+
+
+def suite_with_mode(name: str, mode) -> str:
+    """The registered suite that runs ``name`` with pedestrian mode ``mode`` (``None``: ``name`` itself).
+
+    Only the recorded-crowd suites have modes: ``eth_ucy...`` with ``"replay"`` (the name itself) or
+    ``"orca_seeded"`` (``<name>_orca``); any other suite accepts ``None`` only.
+    """
+    if mode is None:
+        return name
+    if isinstance(name, str) and name in eth_ucy.SUITES and eth_ucy.SUITES[name][1] == "replay":
+        return eth_ucy.suite_name(name, str(mode))
+    raise ValueError(f"suite {name!r} has no pedestrian mode (suite.mode = {mode!r}); only the replay eth_ucy "
+                     f"suites do: {sorted(k for k, v in eth_ucy.SUITES.items() if v[1] == 'replay')}")
 
 
 def list_suites() -> list[str]:
