@@ -109,13 +109,18 @@ def suite_range(suite_cfg) -> tuple[str, int, int]:
     """(name, start, stop) of the suite config, checked against the suite's size.
 
     A ``yaml:<path>`` suite is loaded and every one of its scenes validated here, before the first episode,
-    so that a broken file fails at once with the list of all its broken scenes.
+    so that a broken file fails at once with the list of all its broken scenes.  ``suite.mode`` (the recorded-crowd
+    suites only: ``replay`` or ``orca_seeded``) selects the registered suite of that pedestrian mode
+    (:func:`envs.scenarios.suite_with_mode`), whose name is the one in the results.
     """
-    from envs.scenarios import list_suites, load_yaml_suite, suite_size
+    from envs.scenarios import list_suites, load_yaml_suite, suite_size, suite_with_mode
 
     name = str(suite_cfg.name)
     if name not in list_suites() and not name.startswith("yaml:"):
         raise ValueError(f"suite.name: unknown suite {name!r}; known suites: {list_suites()} (or 'yaml:<path>')")
+    mode = suite_cfg.get("mode", None)
+    if mode is not None:
+        name = suite_with_mode(name, str(mode))
     size = len(load_yaml_suite(name[len("yaml:"):])) if name.startswith("yaml:") else suite_size(name)
     allowed = (f"0 <= start < stop <= {size}, stop null = to the end" if size is not None
                else "0 <= start < stop; the suite is unbounded")

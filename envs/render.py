@@ -38,22 +38,39 @@ _GROUP_COLORS = ("tab:red", "tab:purple", "tab:brown", "tab:pink", "tab:olive", 
 # --------------------------------------------------------------------------------------
 # state extraction
 # --------------------------------------------------------------------------------------
+def _scene_present(scene: Scene) -> np.ndarray:
+    """The pedestrians in the scene at t = 0 (a recorded one may enter later)."""
+    if scene.tracks is None:
+        return np.ones(scene.num_pedestrians, dtype=bool)
+    return scene.tracks.first == 0
+
+
+def _ped_segments(positions: np.ndarray, active: np.ndarray) -> list[np.ndarray]:
+    """Each pedestrian's path ``(t, 2)`` over the steps it is in the scene (``positions (T, N, 2)``,
+    ``active (T, N)``); paths of fewer than two points are left out."""
+    segs = [positions[active[:, j], j] for j in range(positions.shape[1])]
+    return [seg for seg in segs if seg.shape[0] > 1]
+
+
 def _frame_state(scene_or_log, t: Optional[int]):
-    """(robot (x, y, theta), ped positions, ped velocities, radii, robot radius, group ids, goal, t, T)."""
+    """(robot (x, y, theta), ped positions, ped velocities, radii, robot radius, group ids, goal, t, T) of the
+    pedestrians in the scene at that frame."""
     if isinstance(scene_or_log, Scene):
         s = scene_or_log
         if t not in (None, 0):
             raise ValueError(f"draw_frame: t={t!r} given for a Scene, which has only its initial state (t=0)")
-        return (s.robot_start, s.ped_positions, s.ped_velocities, s.ped_radii, s.robot_radius, s.ped_group_ids,
-                s.goal, 0, 0)
+        m = _scene_present(s)
+        return (s.robot_start, s.ped_positions[m], s.ped_velocities[m], s.ped_radii[m], s.robot_radius,
+                s.ped_group_ids[m], s.goal, 0, 0)
     if isinstance(scene_or_log, EpisodeLog):
         log = scene_or_log
         last = log.robot_states.shape[0] - 1
         t = last if t is None else int(t)
         if not 0 <= t <= last:
             raise ValueError(f"draw_frame: t={t} outside the episode's states 0..{last}")
-        return (log.robot_states[t, :3], log.ped_positions[t], log.ped_velocities[t], log.ped_radii,
-                log.robot_radius, log.ped_group_ids, log.goal, t, last)
+        m = log.active_mask()[t]
+        return (log.robot_states[t, :3], np.asarray(log.ped_positions[t])[m], np.asarray(log.ped_velocities[t])[m],
+                np.asarray(log.ped_radii)[m], log.robot_radius, np.asarray(log.ped_group_ids)[m], log.goal, t, last)
     raise ValueError(f"draw_frame: expected a Scene or an EpisodeLog, got {type(scene_or_log).__name__}")
 
 
@@ -174,7 +191,7 @@ def draw_frame(ax, scene_or_log: Union[Scene, EpisodeLog], t: int | None = None,
         ax.plot(log.robot_states[:t_idx + 1, 0], log.robot_states[:t_idx + 1, 1], color=ROBOT_COLOR, lw=1.5,
                 alpha=0.8, zorder=2)
         if log.ped_positions.shape[1]:
-            segs = [log.ped_positions[:t_idx + 1, j] for j in range(log.ped_positions.shape[1])]
+            segs = _ped_segments(np.asarray(log.ped_positions)[:t_idx + 1], log.active_mask()[:t_idx + 1])
             ax.add_collection(LineCollection(segs, colors=PED_COLOR, linewidths=0.8, alpha=0.4, zorder=1))
     _draw_goal(ax, goal)
     _draw_pedestrians(ax, np.asarray(pos), np.asarray(vel), np.asarray(radii), np.asarray(gids))
@@ -275,17 +292,19 @@ def draw_trajectory_distribution(ax, logs: list[EpisodeLog], colors=None, labels
         draw_occupancy(ax, scene.occupancy)
     first = logs[0]
     if first.ped_positions.shape[1]:
-        segs = [first.ped_positions[:, j] for j in range(first.ped_positions.shape[1])]
+        segs = _ped_segments(np.asarray(first.ped_positions), first.active_mask())
         ax.add_collection(LineCollection(segs, colors=PED_COLOR, linewidths=0.8, linestyles=":", alpha=0.6,
                                          zorder=1))
     if scene is not None:
-        _draw_pedestrians(ax, scene.ped_positions, scene.ped_velocities, scene.ped_radii, scene.ped_group_ids,
-                          alpha=0.8)
+        m = _scene_present(scene)
+        _draw_pedestrians(ax, scene.ped_positions[m], scene.ped_velocities[m], scene.ped_radii[m],
+                          scene.ped_group_ids[m], alpha=0.8)
         _draw_goal(ax, scene.goal)
         _draw_robot(ax, scene.robot_start, scene.robot_radius, alpha=0.6)
     else:
-        _draw_pedestrians(ax, first.ped_positions[0], first.ped_velocities[0], first.ped_radii, first.ped_group_ids,
-                          alpha=0.8)
+        m = first.active_mask()[0]
+        _draw_pedestrians(ax, np.asarray(first.ped_positions[0])[m], np.asarray(first.ped_velocities[0])[m],
+                          np.asarray(first.ped_radii)[m], np.asarray(first.ped_group_ids)[m], alpha=0.8)
         _draw_goal(ax, first.goal)
         _draw_robot(ax, first.robot_states[0, :3], first.robot_radius, alpha=0.6)
     seen = set()

@@ -24,8 +24,11 @@ def _signature(scene: Scene) -> bytes:
 # registry / API
 # --------------------------------------------------------------------------------------
 def test_list_and_sizes():
-    assert list_suites() == ["circle_crossing", "crossing_encounters", "geometric", "geometric_100", "geometric_fig4",
-                             "group_encounters", "random_crowd", "training", "training_encounters"]
+    eth_ucy = [f"eth_ucy{s}{m}" for s in ("", "_eth", "_hotel", "_univ", "_zara1", "_zara2") for m in ("", "_orca")]
+    assert list_suites() == sorted(["circle_crossing", "crossing_encounters", "geometric", "geometric_100",
+                                    "geometric_fig4", "group_encounters", "random_crowd", "training",
+                                    "training_encounters"] + eth_ucy)
+    assert suite_size("eth_ucy") == 500 and suite_size("eth_ucy_orca") == 500 and suite_size("eth_ucy_zara2") == 100
     assert suite_size("random_crowd") == 500
     assert suite_size("geometric_fig4") == 4
     assert suite_size("geometric") == 500

@@ -82,7 +82,8 @@ SUITES = _suites()
 def suite_name(base: str, mode: str) -> str:
     """The registered suite of ``base`` (a replay suite name, e.g. ``eth_ucy_hotel``) in ``mode``."""
     if base not in SUITES or SUITES[base][1] != "replay":
-        raise ValueError(f"{base!r} is not an eth_ucy suite; those are {sorted(k for k, v in SUITES.items() if v[1] == 'replay')}")
+        replay = sorted(k for k, v in SUITES.items() if v[1] == "replay")
+        raise ValueError(f"{base!r} is not a replay eth_ucy suite; those are {replay}")
     if mode not in MODES:
         raise ValueError(f"suite mode {mode!r}: must be one of {list(MODES)}")
     return base if mode == "replay" else base + ORCA_SUFFIX

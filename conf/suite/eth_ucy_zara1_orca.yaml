@@ -1,0 +1,7 @@
+# ORCA agents seeded from the recorded crowd (envs.scenarios.eth_ucy): scene zara1 of ETH/UCY; episodes [start, stop) of 100.
+name: eth_ucy_zara1
+mode: orca_seeded  # the pedestrians are ORCA agents seeded from the recording (suite.mode=replay: the replay suite)
+start: 0
+stop: null
+parts: 1          # split the range into this many interleaved jobs (suite.part = 0..parts-1)
+part: 0
