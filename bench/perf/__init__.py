@@ -8,6 +8,7 @@
     python -m bench.perf escape       # SoGuDiff escape fallback (8 escape projections) vs one projection
     python -m bench.perf scenes       # training-scene generation and the report's bootstrap aggregation
     python -m bench.perf refill       # SoGuDiff lockstep batches refilled as episodes end vs whole batches
+    python -m bench.perf replay       # eth_ucy recorded crowds (replay, orca_seeded) vs ORCA crowds of their size
     python -m bench.perf all
 
 Three more benchmarks are commands of their own, each with its ``--help``:
@@ -30,6 +31,7 @@ SECTIONS = {
     "env": ("env", "bench_env"), "overhead": ("env", "bench_overhead"), "joblib": ("env", "bench_joblib"),
     "scenes": ("env", "bench_scenes"), "sogudiff": ("sogudiff", "bench_sogudiff"),
     "escape": ("sogudiff", "bench_escape"), "refill": ("sogudiff", "bench_refill"), "value": ("value", "bench_value"),
+    "replay": ("replay", "bench_replay"),
 }
 
 
