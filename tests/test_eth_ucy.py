@@ -282,3 +282,10 @@ def test_the_evaluator_resolves_the_mode():
     assert suite_indices(OmegaConf.load(REPO / "conf" / "suite" / "eth_ucy_hotel.yaml"))[0] == "eth_ucy_hotel"
     with pytest.raises(ValueError, match="no pedestrian mode"):
         suite_indices(OmegaConf.create({"name": "random_crowd", "mode": "replay"}))
+
+
+def test_a_recorded_scene_is_not_written_as_yaml(tmp_path):
+    from envs.scenarios import dump_yaml_suite
+
+    with pytest.raises(ValueError, match="recorded pedestrian tracks"):
+        dump_yaml_suite([get_scene("eth_ucy_eth", 0)], tmp_path / "x.yaml")

@@ -17,17 +17,27 @@ from bench.perf.common import print_table
 
 
 def orca_crowd_scene(num_peds: int, seed: int):
-    """A random_crowd-style scene with ``num_peds`` pedestrians (:mod:`envs.scenarios.random_crowd`'s draws)."""
+    """A random_crowd-style scene with ``num_peds`` pedestrians: starts and goals uniform in the 15 m square,
+    each redrawn while closer than random_crowd's 1.2 m separation to an earlier one (the robot's included)."""
     from envs.scenarios import random_crowd
     from envs.scenarios.common import resting_crowd_scene
     from envs.types import DEFAULT_RADIUS
 
     rng = np.random.RandomState(seed)
-    sep = random_crowd._separation(DEFAULT_RADIUS)
-    starts, goals = [(0.0, 0.0)], [(6.0, 0.0)]
-    for i in range(num_peds):
-        starts.append(random_crowd._draw_away(rng, starts, sep, f"start {i}", seed))
-        goals.append(random_crowd._draw_away(rng, goals, sep, f"goal {i}", seed))
+    sep = 4 * DEFAULT_RADIUS + random_crowd.DISCOMFORT_DIST
+    half = random_crowd.HALF_WIDTH
+
+    def draw(others):
+        while True:
+            p = rng.uniform(-half, half, size=2)
+            if all(np.hypot(*(p - q)) >= sep for q in others):
+                others.append(p)
+                return
+
+    starts, goals = [np.zeros(2)], [np.array([6.0, 0.0])]
+    for _ in range(num_peds):
+        draw(starts)
+        draw(goals)
     return resting_crowd_scene((0.0, 0.0, 0.0), (6.0, 0.0), np.array(starts[1:]), np.array(goals[1:]),
                                random_crowd.PREF_SPEED, DEFAULT_RADIUS, "random", "perf", -1, seed)
 

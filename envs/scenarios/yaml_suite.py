@@ -308,7 +308,12 @@ def _plain(value):
 
 
 def scene_to_dict(scene: Scene) -> dict:
-    """The YAML mapping of a Scene (pedestrian goals and preferred speeds written explicitly)."""
+    """The YAML mapping of a Scene (pedestrian goals and preferred speeds written explicitly).
+
+    A scene with recorded pedestrian tracks (the ``eth_ucy`` suites) has no YAML form: ValueError."""
+    if scene.tracks is not None:
+        raise ValueError(f"scene {scene.suite or 'scene'} #{scene.index} replays recorded pedestrian tracks, which the "
+                         f"YAML format cannot hold")
     out = {
         "category": scene.category,
         "seed": int(scene.seed),
