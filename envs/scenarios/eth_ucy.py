@@ -37,6 +37,7 @@ from pathlib import Path
 
 import numpy as np
 
+from envs.replay import replay_states
 from envs.scenarios.common import check_index
 from envs.types import DEFAULT_RADIUS, PedestrianTracks, Scene
 
@@ -195,8 +196,6 @@ def _track_arrays(rec: Recording, s0: int, tracks: PedestrianTracks) -> dict:
 def _early_positions(tracks: PedestrianTracks) -> np.ndarray:
     """Positions ``(M, 2)`` of every pedestrian present at a sample within the first ``CLEARANCE_TIME`` (and at
     the interpolated quarter-second steps between them)."""
-    from envs.replay import replay_states
-
     pos, _, active = replay_states(tracks, 0.25, int(round(CLEARANCE_TIME / 0.25)) + 1)
     k = int(math.ceil(CLEARANCE_TIME / SAMPLE_DT - 1e-9)) + 1
     rec_present = tracks.present()[:k]
