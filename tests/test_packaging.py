@@ -47,6 +47,26 @@ def test_wheel_holds_every_config_and_checkpoint(wheel):
     assert not any(n.startswith(("tests/", "results/")) for n in names)
 
 
+def test_wheel_holds_the_recorded_crowds(wheel, tmp_path):
+    """The ETH/UCY files of the eth_ucy suites and their provenance note are package data, read from the
+    installed package."""
+    names = set(zipfile.ZipFile(wheel).namelist())
+    folder = "envs/scenarios/recordings/eth_ucy"
+    files = {p.relative_to(REPO).as_posix() for p in (REPO / folder).iterdir()}
+    assert len(files) == 7 and f"{folder}/README.md" in files and f"{folder}/biwi_eth.txt" in files
+    assert files - names == set()
+    site = tmp_path / "site"
+    zipfile.ZipFile(wheel).extractall(site)
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    env.update(PYTHONPATH=str(site))
+    out = subprocess.run([sys.executable, "-c", "from envs.scenarios import eth_ucy, get_scene\n"
+                          "print(get_scene('eth_ucy_zara1', 0).num_pedestrians, eth_ucy.DATA_DIR)"],
+                         cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr[-3000:]
+    n, path = out.stdout.split()
+    assert int(n) > 0 and path.startswith(str(site))
+
+
 def test_evaluate_runs_from_the_wheel_in_another_directory(wheel, tmp_path):
     site = tmp_path / "site"
     zipfile.ZipFile(wheel).extractall(site)
