@@ -44,11 +44,12 @@ def crowd_states(scene, config):
     return log.ped_positions, log.active_mask()
 
 
-def path_density(scene, config, radius: float = 5.0) -> np.ndarray:
-    """Pedestrians in the scene within ``radius`` of the start-goal segment, per state (S,)."""
+def path_density(scene, config, radius: float = 5.0) -> tuple[np.ndarray, np.ndarray]:
+    """Pedestrians in the scene within ``radius`` of the start-goal segment, and in the scene at all, per
+    state (two arrays (S,))."""
     pos, active = crowd_states(scene, config)
     near = segment_distances(pos, scene.robot_start[:2], scene.goal) < radius
-    return (near & active).sum(axis=1)
+    return (near & active).sum(axis=1), active.sum(axis=1)
 
 
 def main(argv: Sequence[str] | None = None) -> None:
@@ -70,14 +71,9 @@ def main(argv: Sequence[str] | None = None) -> None:
         stop = args.stop if args.stop is not None else suite_size(name)
         counts, totals = [], []
         for i in range(args.start, stop):
-            sc = get_scene(name, i)
-            counts.append(path_density(sc, config, args.radius))
-            if sc.tracks is not None:
-                from envs.replay import replay_states
-
-                totals.append(replay_states(sc.tracks, config.dt, config.max_steps + 1)[2].sum(axis=1).mean())
-            else:
-                totals.append(float(sc.num_pedestrians))
+            near, in_scene = path_density(get_scene(name, i), config, args.radius)
+            counts.append(near)
+            totals.append(float(in_scene.mean()))
         c = np.stack(counts)
         print(f"| {name} | {c.shape[0]} | {c.mean():.2f} | {c.max(axis=1).mean():.1f} | {int(c.max())} | "
               f"{float(np.mean(totals)):.1f} |")
