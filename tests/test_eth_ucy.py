@@ -289,3 +289,14 @@ def test_a_recorded_scene_is_not_written_as_yaml(tmp_path):
 
     with pytest.raises(ValueError, match="recorded pedestrian tracks"):
         dump_yaml_suite([get_scene("eth_ucy_eth", 0)], tmp_path / "x.yaml")
+
+
+def test_path_density_counts_the_pedestrians_in_view_near_the_path():
+    from bench.diagnostics.crowd_density import path_density
+
+    # path (0, 0) -> (-2, 6): ped 0 (3, 0) is 3 m from it, ped 2 (-4, 0) 3.79 m; ped 1 enters at 2 s (state 8)
+    near, in_view = path_density(small_scene(), SimConfig(), radius=5.0)
+    assert near[:5].tolist() == [2] * 5 and near[5:8].tolist() == [1] * 3 and near[8] == 2
+    assert np.array_equal(near[:12], in_view[:12]) and in_view[-1] == 2 and near[-1] == 1  # ped 1 walked off
+    near, _ = path_density(small_scene(), SimConfig(), radius=3.5)
+    assert near[:5].tolist() == [1] * 5
