@@ -145,3 +145,15 @@ def test_a_mask_of_the_wrong_shape_is_refused():
     log = make_log(ORIGIN, 0.0, [(still(3, 0), np.zeros((T + 1, 2)))], np.ones((T, 1), bool))
     with pytest.raises(ValueError, match="ped_active"):
         M.personal_space_intrusion(log)
+
+
+def test_a_pedestrian_that_leaves_counts_only_until_it_leaves():
+    # ped 1 is 1 m away at steps 0-1 and gone from step 2 (its rows then hold a 0.3 m decoy, closing fast)
+    leaves = np.array([[True, True], [True, True], [True, False], [True, False], [True, False]])
+    pos = rows((1, 0), (1, 0), (0.3, 0), (0.3, 0), (0.3, 0))
+    vel = np.tile([-1.0, 0.0], (T + 1, 1))
+    vel[:2] = 0.0
+    log = make_log(ORIGIN, 0.0, [(still(3, 0), np.zeros((T + 1, 2))), (pos, vel)], leaves)
+    check(log, "mean_d", (1 + 1 + 3 + 3) / 4, (1 + 1 + 0.3 + 0.3) / 4)
+    check(log, "psi", 2 / 4, 4 / 4)
+    check(log, "tcr", 0.0, 2 / 4)
