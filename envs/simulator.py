@@ -110,6 +110,8 @@ class CrowdSim:
         self._crop_offsets = self._make_crop_offsets()
         self._crowd = make_crowd(scene, config.dt, config.max_steps + 1, config.orca, config.robot_visible,
                                  config.limits.v_max, self._obstacles)
+        # the wall guard holds simulated pedestrians back; replayed ones walk where they were recorded
+        self._guard_walls = occ is not None and not (scene.tracks is not None and scene.tracks.mode == "replay")
         self.reset()
 
     # -- state --------------------------------------------------------------------------
@@ -236,8 +238,7 @@ class CrowdSim:
         else:
             new_pos, new_vel, new_active = self._crowd.advance(self.step_count, self.ped_pos, self.ped_vel,
                                                                self.ped_active, self.robot)
-        if self._occ is not None and new_pos.shape[0] and not (self._crowd is not None and
-                                                                 self.scene.tracks.mode == "replay"):
+        if self._guard_walls and new_pos.shape[0]:
             half = 0.5 * self._occ.resolution
             for i in range(new_pos.shape[0]):
                 near = self._near_cells(new_pos[i], new_pos[i], self.scene.ped_radii[i] + half)
