@@ -282,7 +282,7 @@ def write_manifest(artefact: Artefact, root: Path, repo: Path, jobs: dict[str, l
         "title": artefact.title,
         "command": f"python -m bench.release --only {artefact.name}",
         "runs": [" ".join(["python -m bench.evaluate -m", *r.overrides,
-                           f"hydra.sweep.dir={(Path(root.name) / artefact.name / r.dir).as_posix().rstrip('/')}"])
+                           f"hydra.sweep.dir={_display_path(root / artefact.name / r.dir)}"])
                  for r in artefact.runs],
         "status": "complete" if stored_total >= planned_total else "partial",
         "episodes": stored_total,
@@ -298,6 +298,15 @@ def write_manifest(artefact: Artefact, root: Path, repo: Path, jobs: dict[str, l
     tmp.write_text(yaml.safe_dump(manifest, sort_keys=False, width=120))
     os.replace(tmp, path)
     return manifest
+
+
+def _display_path(path: Path) -> str:
+    """``path`` relative to the current directory where it lies below it (as a user would type it), else absolute."""
+    path = Path(path).resolve()
+    try:
+        return path.relative_to(Path.cwd().resolve()).as_posix()
+    except ValueError:
+        return path.as_posix()
 
 
 def read_manifest(folder: Path) -> Optional[dict]:

@@ -1,0 +1,144 @@
+artefact: table1
+title: 'Table I: every planner on the 500 random_crowd scenes'
+command: python -m bench.release --only table1
+runs:
+- python -m bench.evaluate -m experiment=table1 hydra.sweep.dir=reference/table1
+status: complete
+episodes: 5500
+planned_episodes: 5500
+wall_time_s: 2671.7
+checkpoints:
+  baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
+  baselines/value_rl/checkpoints/lstm_rl.pt: fe204499c4050d84
+  baselines/value_rl/checkpoints/rgl.pt: 210167d5cfb0589e
+  baselines/value_rl/checkpoints/sarl.pt: a8047a780f2347b3
+  planners/sogudiff/checkpoints/sogudiff_default.pt: cac4f59e547eae55
+  planners/sogudiff/checkpoints/sogudiff_joint.pt: 18eefea62cf365bf
+  planners/sogudiff/checkpoints/sogudiff_pass.pt: e11ee9e124d8f268
+pool_with: []
+jobs:
+  planner=sogudiff:
+    episodes: 500
+    planned: 500
+    label: sogudiff (neutral)
+    config_hash: 0bdbe819a514
+    suite:
+    - random_crowd
+    commits:
+    - 5e4d52a52d72
+    errors: 0
+  planner=sfm:
+    episodes: 500
+    planned: 500
+    label: sfm
+    config_hash: b33057835512
+    suite:
+    - random_crowd
+    commits:
+    - e8039de9e958
+    errors: 0
+  planner=orca:
+    episodes: 500
+    planned: 500
+    label: orca
+    config_hash: 41916f2f80b0
+    suite:
+    - random_crowd
+    commits:
+    - e8039de9e958
+    errors: 0
+  planner=cadrl:
+    episodes: 500
+    planned: 500
+    label: cadrl
+    config_hash: 19eb7dcf67a7
+    suite:
+    - random_crowd
+    commits:
+    - e8039de9e958
+    errors: 0
+  planner=lstm_rl:
+    episodes: 500
+    planned: 500
+    label: lstm_rl
+    config_hash: 5d205bd4de80
+    suite:
+    - random_crowd
+    commits:
+    - e8039de9e958
+    errors: 0
+  planner=sarl:
+    episodes: 500
+    planned: 500
+    label: sarl
+    config_hash: 4586e879206d
+    suite:
+    - random_crowd
+    commits:
+    - 1a10af21e3c8
+    - e8039de9e958
+    errors: 0
+  planner=rgl:
+    episodes: 500
+    planned: 500
+    label: rgl
+    config_hash: c600f29bf647
+    suite:
+    - random_crowd
+    commits:
+    - 1a10af21e3c8
+    errors: 0
+  planner=sicnav:
+    episodes: 500
+    planned: 500
+    label: sicnav
+    config_hash: 5c7c16035e35
+    suite:
+    - random_crowd
+    commits:
+    - 1a10af21e3c8
+    - 47d26e347186
+    - c0b41959b7bb
+    errors: 0
+  planner=sicnav_nonreactive:
+    episodes: 500
+    planned: 500
+    label: sicnav (non-reactive lower level)
+    config_hash: 566c7bc4877b
+    suite:
+    - random_crowd
+    commits:
+    - 47d26e347186
+    errors: 0
+  planner=sicnav_np:
+    episodes: 500
+    planned: 500
+    label: sicnav_np
+    config_hash: efed42a99bd4
+    suite:
+    - random_crowd
+    commits:
+    - 47d26e347186
+    errors: 0
+  planner=mpc_cvmm:
+    episodes: 500
+    planned: 500
+    label: mpc_cvmm
+    config_hash: 0042fc46f0c9
+    suite:
+    - random_crowd
+    commits:
+    - 47d26e347186
+    errors: 0
+sessions:
+- started: '2026-12-17T19:45:35+00:00'
+  commit: 47d26e347186
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 2671.7

@@ -1,0 +1,3 @@
+- planner=cadrl
+- experiment=table1
+- run.progress=False

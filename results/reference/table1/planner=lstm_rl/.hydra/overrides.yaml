@@ -1,0 +1,3 @@
+- planner=lstm_rl
+- experiment=table1
+- run.progress=False

@@ -1,0 +1,3 @@
+- planner=mpc_cvmm
+- experiment=table1
+- run.progress=False

@@ -1,0 +1,3 @@
+- planner=orca
+- experiment=table1
+- run.progress=False

@@ -1,0 +1,3 @@
+- planner=rgl
+- experiment=table1
+- run.progress=False

@@ -1,0 +1,3 @@
+- planner=sarl
+- experiment=table1
+- run.progress=False

@@ -1,0 +1,3 @@
+- planner=sfm
+- experiment=table1
+- run.progress=False

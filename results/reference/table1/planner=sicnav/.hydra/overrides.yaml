@@ -1,0 +1,3 @@
+- planner=sicnav
+- experiment=table1
+- run.progress=False

@@ -1,0 +1,3 @@
+- planner=sicnav_nonreactive
+- experiment=table1
+- run.progress=False

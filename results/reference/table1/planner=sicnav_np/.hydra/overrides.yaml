@@ -1,0 +1,3 @@
+- planner=sicnav_np
+- experiment=table1
+- run.progress=False

@@ -1,0 +1,3 @@
+- planner=sogudiff
+- experiment=table1
+- run.progress=False
