@@ -1,0 +1,3 @@
+- planner=cadrl
+- suite=circle_crossing
+- run.progress=False

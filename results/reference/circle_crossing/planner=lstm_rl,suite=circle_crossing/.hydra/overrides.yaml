@@ -1,0 +1,3 @@
+- planner=lstm_rl
+- suite=circle_crossing
+- run.progress=False

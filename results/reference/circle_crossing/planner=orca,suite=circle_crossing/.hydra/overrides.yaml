@@ -1,0 +1,3 @@
+- planner=orca
+- suite=circle_crossing
+- run.progress=False

@@ -1,0 +1,3 @@
+- planner=rgl
+- suite=circle_crossing
+- run.progress=False

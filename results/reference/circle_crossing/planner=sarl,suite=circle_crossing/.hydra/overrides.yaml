@@ -1,0 +1,3 @@
+- planner=sarl
+- suite=circle_crossing
+- run.progress=False

@@ -1,0 +1,3 @@
+- planner=sfm
+- suite=circle_crossing
+- run.progress=False
