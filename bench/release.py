@@ -5,14 +5,18 @@ Usage::
     python -m bench.release                  # run (or resume) every artefact of conf/release.yaml, then the docs
     python -m bench.release --list           # the plan: jobs and episodes per artefact, how many are stored
     python -m bench.release --only table1    # some artefacts (comma-separated names)
-    python -m bench.release --docs-only      # rewrite the manifests, reports and docs/results.md from what is stored
+    python -m bench.release --docs-only      # rewrite the manifests, reports, docs/results.md and the README's
+                                             # generated tables from what is stored (beside a running release:
+                                             # only the page and the README)
 
 Each artefact of ``conf/release.yaml`` is one or more multiruns of ``python -m bench.evaluate -m``, written
 under ``<root>/<artefact>/`` (default root ``results/reference``).  The evaluator stores every episode the
 moment it ends and skips stored ones, so a killed release loses nothing and a rerun continues where it
 stopped.  After each artefact its ``MANIFEST.yaml`` states the commands, the commits that computed its rows,
 the checkpoint hashes, the machines and wall time spent on it, and its rows per job against the plan;
-:mod:`bench.release_docs` then builds ``docs/results.md`` from the stored rows.
+:mod:`bench.release_docs` then builds ``docs/results.md`` and the README's generated tables (between
+``<!-- bench.release <artefact> ... -->`` marker lines) from the stored rows.  One release at a time writes a
+root (:class:`ReleaseLock`).
 """
 
 from __future__ import annotations
@@ -45,6 +49,9 @@ class Run:
 
 @dataclass
 class Artefact:
+    """One folder of the canonical set: its runs, the artefacts whose rows its figures pool (``pool_with``,
+    Fig. 4 with Table I) and the README table built from it (``readme_table``: label, name, paper row)."""
+
     name: str
     title: str
     runs: list[Run]
