@@ -1,0 +1,114 @@
+"""Behaviour cloning from the ORCA robot: the warm start of the recurrent PPO networks.
+
+The expert is :class:`baselines.orca_planner.OrcaPlanner` (RVO2 with a 0.15 m safety inflation), a
+holonomic planner: its desired velocity is exactly the networks' holonomic action, and the simulator
+executes it through the same unicycle tracking.  Only successful expert episodes are kept.  The
+network's Gaussian mean is fitted to the expert velocity by mean squared error over whole episodes
+(back-propagation through time from the zero state), mini-batches of padded episodes.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from baselines.crowdnav_rl.crowds import training_scene
+from baselines.crowdnav_rl.features import ObservationEncoder
+from baselines.crowdnav_rl.policy import to_tensors
+from baselines.crowdnav_rl.recurrent import RecurrentActorCritic
+from baselines.holonomic_tracking import EpisodeContext, track_holonomic_velocity
+from envs.simulator import CrowdSim, SimConfig
+from envs.types import Outcome
+from planners.base import SceneInfo
+
+
+@dataclass
+class Demo:
+    """One expert episode: encoded inputs ``[T, ...]`` and the expert velocities ``[T, 2]``."""
+
+    inputs: dict
+    velocities: np.ndarray
+
+
+def collect_orca_demos(episodes: int, first_seed: int, encoder: ObservationEncoder, config: SimConfig,
+                       safety_inflation: float = 0.15) -> tuple[list[Demo], dict]:
+    """Run the ORCA robot on ``episodes`` training scenes; returns the successful ones and the outcome rates."""
+    from baselines.orca_planner import OrcaPlanner
+
+    expert = OrcaPlanner(safety_inflation=safety_inflation)
+    demos, outcomes = [], []
+    for k in range(int(episodes)):
+        scene = training_scene(first_seed + k)
+        sim = CrowdSim(scene, config)
+        info = SceneInfo.from_scene(scene, config, k, k)
+        ctx = EpisodeContext(info=info, prepared=expert.prepare(info))
+        encoder.begin(k)
+        steps, targets = [], []
+        while not sim.done:
+            obs = sim.observation()
+            v = np.asarray(expert.desired_velocity(obs, ctx), dtype=np.float64)
+            steps.append(encoder.encode([obs], [k]))
+            targets.append(v)
+            sim.step(*track_holonomic_velocity(v, obs.robot, config.dt, config.limits))
+        encoder.end(k)
+        outcomes.append(sim.outcome)
+        if sim.outcome is Outcome.SUCCESS:
+            inputs = {key: np.concatenate([s[key] for s in steps]) for key in steps[0]}
+            demos.append(Demo(inputs, np.asarray(targets, dtype=np.float32)))
+    n = max(1, len(outcomes))
+    return demos, {"expert_sr": sum(o is Outcome.SUCCESS for o in outcomes) / n,
+                   "expert_cr": sum(o.is_collision for o in outcomes) / n, "demos": len(demos)}
+
+
+def pad_batch(demos: list[Demo]) -> tuple[dict, torch.Tensor, torch.Tensor]:
+    """Time-major padded inputs ``[T, B, ...]``, targets ``[T, B, 2]`` and the valid-step mask ``[T, B]``."""
+    T = max(d.velocities.shape[0] for d in demos)
+    B = len(demos)
+    inputs = {}
+    for key, first in demos[0].inputs.items():
+        arr = np.zeros((T, B, *first.shape[1:]), dtype=np.float32)
+        for b, d in enumerate(demos):
+            arr[:d.velocities.shape[0], b] = d.inputs[key]
+        inputs[key] = arr
+    target = np.zeros((T, B, 2), dtype=np.float32)
+    valid = np.zeros((T, B), dtype=np.float32)
+    for b, d in enumerate(demos):
+        target[:d.velocities.shape[0], b] = d.velocities
+        valid[:d.velocities.shape[0], b] = 1.0
+    return to_tensors(inputs), torch.from_numpy(target), torch.from_numpy(valid)
+
+
+def behaviour_cloning(net: RecurrentActorCritic, demos: list[Demo], epochs: int, batch_episodes: int, lr: float,
+                      seed: int, log=None) -> dict:
+    """Fit the Gaussian mean to the expert velocities (module docstring); returns the last epoch's loss."""
+    if not demos:
+        raise ValueError("behaviour cloning needs at least one successful expert episode")
+    opt = torch.optim.Adam(net.parameters(), lr=lr, eps=1e-5)
+    rng = np.random.default_rng(seed)
+    order = np.argsort([d.velocities.shape[0] for d in demos], kind="stable")  # similar lengths together
+    batches = [order[i:i + batch_episodes] for i in range(0, len(order), batch_episodes)]
+    t0 = time.perf_counter()
+    loss_value = float("nan")
+    for epoch in range(int(epochs)):
+        total, count = 0.0, 0.0
+        for bi in rng.permutation(len(batches)):
+            inputs, target, valid = pad_batch([demos[i] for i in batches[bi]])
+            T, B = valid.shape
+            starts = torch.zeros(T, B)
+            starts[0] = 1.0
+            feats, _ = net.evaluate_sequence(inputs, net.initial_state(B), starts)
+            err = ((net.mode(feats) - target) ** 2).sum(-1)
+            loss = (err * valid).sum() / valid.sum()
+            opt.zero_grad()
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(net.parameters(), 1.0)
+            opt.step()
+            total += loss.item() * float(valid.sum())
+            count += float(valid.sum())
+        loss_value = total / count
+        if log is not None:
+            log({"stage": "bc", "epoch": epoch + 1, "bc_loss": loss_value, "seconds": time.perf_counter() - t0})
+    return {"bc_loss": loss_value}

@@ -1,0 +1,79 @@
+"""Learning-curve files of a training run: append-only CSVs (they survive a resume), a PNG of the
+validation success and collision rates against environment steps, and TensorBoard scalars through
+stable-baselines3's logger where the ``tensorboard`` package is installed."""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+from typing import Optional
+
+
+def append_row(path: Path, row: dict) -> None:
+    """Append ``row`` to the CSV ``path``; the header (the first row's keys) is written with the first row."""
+    new = not path.exists()
+    with open(path, "a", newline="") as f:
+        fields = list(row) if new else next(csv.reader(open(path)))
+        w = csv.DictWriter(f, fieldnames=fields, restval="", extrasaction="ignore")
+        if new:
+            w.writeheader()
+        w.writerow(row)
+
+
+def read_rows(path: Path) -> list[dict]:
+    if not path.exists():
+        return []
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def plot_validation(csv_path: Path, png_path: Path, title: str) -> None:
+    """Validation SR and CR (``val_sr``, ``val_cr`` columns) against ``step``, as a PNG."""
+    rows = read_rows(csv_path)
+    if not rows:
+        return
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    steps = [float(r["step"]) / 1e6 for r in rows]
+    fig, ax = plt.subplots(figsize=(5, 3.2), dpi=100)
+    ax.plot(steps, [float(r["val_sr"]) for r in rows], "o-", label="success")
+    ax.plot(steps, [float(r["val_cr"]) for r in rows], "s-", label="collision")
+    ax.set_xlabel("environment steps (M)")
+    ax.set_ylabel("rate on the validation scenes")
+    ax.set_ylim(0, 1)
+    ax.grid(alpha=0.3)
+    ax.legend()
+    ax.set_title(title)
+    fig.tight_layout()
+    fig.savefig(png_path)
+    plt.close(fig)
+
+
+class ScalarLogger:
+    """TensorBoard scalars via ``stable_baselines3.common.logger`` when ``tensorboard`` is importable."""
+
+    def __init__(self, folder: Path):
+        self._logger = None
+        try:
+            import tensorboard  # noqa: F401
+        except ImportError:
+            return
+        from stable_baselines3.common.logger import configure
+
+        self._logger = configure(str(folder), ["tensorboard"])
+
+    @property
+    def active(self) -> bool:
+        return self._logger is not None
+
+    def record(self, values: dict, step: int, prefix: Optional[str] = None) -> None:
+        if self._logger is None:
+            return
+        for k, v in values.items():
+            if isinstance(v, (int, float)) and math.isfinite(float(v)):
+                self._logger.record(f"{prefix}/{k}" if prefix else k, float(v))
+        self._logger.dump(step)

@@ -1,0 +1,49 @@
+# python -m baselines.crowdnav_rl.train rl_network=dsrnn   (DS-RNN | height | navistar; recurrent PPO)
+# Writes <out_dir>/train.csv, val.csv, val_curve.png, bc.csv, best.pt (the network shipped) and state.pt
+# (resume: rerun the same command).
+defaults:
+  - rl_network: dsrnn
+  - _self_
+seed: 7
+threads: 1               # torch threads: keep 1 per process
+out_dir: outputs/crowdnav_rl/${rl_network.name}
+export_to: null          # also copy best.pt here at the end (e.g. baselines/crowdnav_rl/checkpoints/dsrnn.pt)
+train_seed: 200000       # random_crowd-distribution seeds train_seed + k (the comparison set is 1010-1509)
+val_seed: 90000          # held-out validation seeds val_seed + k
+val_episodes: 100
+val_every: 100000        # environment steps between validations
+checkpoint_minutes: 5    # state.pt every this many minutes
+log_every: 5             # updates between train.csv rows
+total_steps: 3000000
+num_envs: 16
+rollout_steps: 30        # steps per environment per update (DS-RNN: 30)
+lr: 1.0e-4               # DS-RNN: 4e-5 (a larger rate is a documented deviation)
+critic_warmup_updates: 20
+init_log_std: -1.0       # the Gaussian's log-std after the warm start (DS-RNN starts at 0); null keeps it
+v_pref: 1.0
+slots: 10                # pedestrian slots (the environment observes the 10 nearest)
+env:
+  dt: 0.25
+  time_limit: 25.0
+ppo:                     # DS-RNN's PPO
+  gamma: 0.99
+  lam: 0.95
+  clip: 0.2
+  epochs: 5
+  minibatches: 2
+  value_coef: 0.5
+  entropy_coef: 0.0
+  max_grad_norm: 0.5
+bc:                      # behaviour cloning from the ORCA robot (0 episodes: no warm start)
+  episodes: 1500
+  epochs: 8
+  batch_episodes: 32
+  lr: 1.0e-3
+  safety_inflation: 0.15
+  seed_offset: 10000000  # demonstration seeds train_seed + seed_offset + k
+hydra:
+  run:
+    dir: ${out_dir}/.hydra
+  job:
+    chdir: false
+  output_subdir: null
