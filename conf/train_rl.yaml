@@ -11,7 +11,7 @@ export_to: null          # also copy best.pt here at the end (e.g. baselines/cro
 train_seed: 200000       # random_crowd-distribution seeds train_seed + k (the comparison set is 1010-1509)
 val_seed: 90000          # held-out validation seeds val_seed + k
 val_episodes: 100
-val_every: 100000        # environment steps between validations
+val_every: 50000         # environment steps between validations
 checkpoint_minutes: 5    # state.pt every this many minutes
 log_every: 5             # updates between train.csv rows
 total_steps: 3000000
@@ -35,12 +35,15 @@ ppo:                     # DS-RNN's PPO
   entropy_coef: 0.0
   max_grad_norm: 0.5
 bc:                      # behaviour cloning from the ORCA robot (0 episodes: no warm start)
-  episodes: 1500
-  epochs: 8
-  batch_episodes: 32
+  episodes: 800
+  epochs: 6
+  batch_episodes: 8
   lr: 1.0e-3
   safety_inflation: 0.15
   seed_offset: 10000000  # demonstration seeds train_seed + seed_offset + k
+  dagger_rounds: 0       # rounds of: run the network, label its states with ORCA's velocity, clone again
+  dagger_episodes: 300
+  dagger_epochs: 3
 hydra:
   run:
     dir: ${out_dir}/.hydra

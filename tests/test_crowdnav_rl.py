@@ -18,7 +18,12 @@ from envs.scenarios import get_scene
 from envs.simulator import CrowdSim, SimConfig
 
 TINY = {"dsrnn": dict(edge_embed=8, edge_hidden=16, attention_dim=8, node_embed=8, node_hidden=16, output_dim=16,
-                      mlp_hidden=16)}
+                      mlp_hidden=16),
+        "height": dict(embed=16, human_embed=16, heads=2, attention_dim=16, node_hidden=16, mlp_hidden=16),
+        "navistar": dict(d=16, ffn=32, heads=2, window=3, actor_hidden=16)}
+#: where the padded pedestrians' rows are in each network's inputs (4 real pedestrians)
+PADDED = {"dsrnn": ("spatial_edges", slice(4, None)), "height": ("spatial_edges", slice(4, None)),
+          "navistar": ("agent_tokens", slice(5, 11))}
 
 
 def tiny(name: str, **kw):
@@ -66,10 +71,15 @@ def random_inputs(kind: str, B: int, rng: np.random.Generator, n_real: int):
     if kind == "dsrnn":
         inputs["temporal_edge"] = rng.normal(size=(B, 2)).astype(np.float32)
         inputs["spatial_edges"] = rng.normal(size=(B, 10, 2)).astype(np.float32)
+    elif kind == "height":
+        inputs["spatial_edges"] = rng.normal(size=(B, 10, 4)).astype(np.float32)
+    elif kind == "navistar":
+        inputs["agent_tokens"] = rng.normal(size=(B, 12, 4)).astype(np.float32)
+        inputs["token_mask"] = np.concatenate([np.ones((B, 1)), mask, np.ones((B, 1))], axis=1).astype(np.float32)
     return inputs
 
 
-@pytest.mark.parametrize("name", ["dsrnn"])
+@pytest.mark.parametrize("name", ["dsrnn", "height", "navistar"])
 def test_padded_pedestrians_change_nothing(name):
     net = tiny(name)
     rng = np.random.default_rng(1)
@@ -77,8 +87,8 @@ def test_padded_pedestrians_change_nothing(name):
     garbage = []
     for x in steps:
         y = {k: v.copy() for k, v in x.items()}
-        for k in ("spatial_edges",):
-            y[k][:, 4:] = rng.normal(scale=50.0, size=y[k][:, 4:].shape)
+        key, rows = PADDED[name]
+        y[key][:, rows] = rng.normal(scale=50.0, size=y[key][:, rows].shape)
         garbage.append(y)
     outs = []
     for seq in (steps, garbage):
@@ -93,7 +103,8 @@ def test_padded_pedestrians_change_nothing(name):
     torch.testing.assert_close(outs[0][1], outs[1][1], rtol=0, atol=1e-6)
     # and a real pedestrian does change the output
     other = [{k: v.copy() for k, v in x.items()} for x in steps]
-    other[0]["spatial_edges"][:, 0] += 1.0
+    key, _ = PADDED[name]
+    other[0][key][:, 1] += 1.0
     f, _, _ = net.step({k: torch.from_numpy(a) for k, a in other[0].items()}, net.initial_state(3))
     assert not torch.allclose(f, outs[0][0][0])
 
@@ -172,3 +183,95 @@ def test_encoder_rejects_an_episode_it_did_not_begin():
     out = enc.encode([obs], ["x"])
     assert out["spatial_edges"].shape == (1, 10, 2) and out["robot_node"].shape == (1, 7)
     assert math.isclose(float(out["pedestrian_mask"].sum()), float(obs.pedestrian_mask.sum()))
+
+
+# -- training, resume, planner ----------------------------------------------------------------------
+def tiny_cfg(tmp_path, name="dsrnn"):
+    from hydra import compose, initialize_config_module
+
+    with initialize_config_module(config_module="conf", version_base="1.3"):
+        cfg = compose("train_rl", overrides=[f"rl_network={name}", f"out_dir={tmp_path / name}",
+                                              "bc.episodes=4", "bc.epochs=1", "bc.dagger_rounds=1",
+                                              "bc.dagger_episodes=2", "bc.dagger_epochs=1", "num_envs=2",
+                                              "rollout_steps=5", "ppo.epochs=1", "ppo.minibatches=2",
+                                              "critic_warmup_updates=1", "val_episodes=2", "val_every=10",
+                                              "total_steps=20", "log_every=1"]
+                      + [f"rl_network.kwargs.{k}={v}" for k, v in TINY[name].items()])
+    return cfg
+
+
+@pytest.mark.parametrize("name", ["dsrnn", "height", "navistar"])
+def test_training_resumes_and_the_planner_loads_its_checkpoint(tmp_path, capsys, name):
+    from baselines.crowdnav_rl.planner import RecurrentPPOPlanner
+    from baselines.crowdnav_rl.train import train
+    from bench.runner import run_episodes
+
+    cfg = tiny_cfg(tmp_path, name)
+    out = train(cfg)
+    assert out["step"] == 20 and "resuming" not in capsys.readouterr().err
+    run = tmp_path / name
+    assert {"best.pt", "state.pt", "train.csv", "val.csv", "bc.csv", "val_curve.png"} <= {p.name for p in run.iterdir()}
+    import pandas as pd
+
+    log = pd.read_csv(run / "train.csv")
+    assert list(log["stage"][:1]) == ["critic_warmup"] and set(log["stage"][1:]) == {"ppo"}
+    assert list(pd.read_csv(run / "val.csv")["step"]) == [0, 10, 20]
+    cfg.total_steps = 30
+    out = train(cfg)
+    err = capsys.readouterr().err
+    assert "resuming" in err and "at step 20" in err and out["step"] == 30
+    cfg.lr = 1.0
+    with pytest.raises(ValueError, match="another config"):
+        train(cfg)
+    planner = RecurrentPPOPlanner(network=name, checkpoint=str(run / "best.pt"))
+    logs = [lg for lg, _ in run_episodes(planner, [get_scene("random_crowd", i) for i in range(3)], batch_size=2)]
+    assert len(logs) == 3 and all(lg.outcome.value in ("success", "timeout", "collision") for lg in logs)
+    assert all(lg.clipped_steps == 0 for lg in logs)  # the tracked command is always feasible
+
+
+def test_planner_is_the_same_alone_and_in_a_batch(tmp_path):
+    from baselines.crowdnav_rl.planner import RecurrentPPOPlanner
+    from baselines.crowdnav_rl.policy import checkpoint_dict
+    from bench.runner import run_episodes
+
+    net = tiny("dsrnn")
+    path = tmp_path / "d.pt"
+    torch.save(checkpoint_dict("dsrnn", TINY["dsrnn"], net, ObservationEncoder("dsrnn"), {}), path)
+    scenes = [get_scene("random_crowd", i) for i in range(3)]
+    alone = [lg for s in scenes for lg, _ in run_episodes(RecurrentPPOPlanner(checkpoint=str(path)), [s], batch_size=1)]
+    batch = [lg for lg, _ in run_episodes(RecurrentPPOPlanner(checkpoint=str(path)), scenes, batch_size=2)]
+    batch.sort(key=lambda lg: lg.index)
+    for a, b in zip(alone, batch):
+        np.testing.assert_allclose(a.robot_states, b.robot_states, atol=1e-5)
+    with pytest.raises(ValueError, match="navistar"):
+        RecurrentPPOPlanner(network="navistar", checkpoint=str(path))
+
+
+def test_training_rejects_bad_keys(tmp_path):
+    from baselines.crowdnav_rl.train import train
+
+    cfg = tiny_cfg(tmp_path)
+    cfg.ppo.minibatches = 3
+    with pytest.raises(ValueError, match="ppo.minibatches"):
+        train(cfg)
+
+
+@pytest.mark.parametrize("name", ["dsrnn"])
+def test_shipped_checkpoint_runs_two_evaluation_episodes(tmp_path, name):
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    import pandas as pd
+
+    from baselines.crowdnav_rl.planner import CHECKPOINT_DIR
+
+    ckpt = CHECKPOINT_DIR / f"{name}.pt"
+    assert ckpt.exists() and ckpt.stat().st_size <= 5 * 2**20
+    repo = Path(__file__).resolve().parents[1]
+    out = subprocess.run([sys.executable, "-m", "bench.evaluate", f"planner={name}", "suite=random_crowd",
+                          "suite.stop=2", "run.progress=false", f"hydra.run.dir={tmp_path}"], cwd=repo,
+                         capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr[-3000:]
+    df = pd.read_parquet(tmp_path / "episodes.parquet")
+    assert len(df) == 2 and (df["outcome"] != "error").all()

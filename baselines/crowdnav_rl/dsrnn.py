@@ -77,6 +77,7 @@ class DSRNN(RecurrentActorCritic):
         h_t, h_s, h_n = state
         mask = inputs["pedestrian_mask"].float()  # [B, K]
         B, K = mask.shape
+        h_s = h_s[:, :K]  # a state with more slots than the inputs (all empty) is cut to the inputs' slots
         h_t = self.temporal_rnn(torch.relu(self.temporal_embed(inputs["temporal_edge"])), h_t)
         e_s = torch.relu(self.spatial_embed(inputs["spatial_edges"]))  # [B, K, 64]
         h_s = self.spatial_rnn(e_s.reshape(B * K, -1), h_s.reshape(B * K, -1)).reshape(B, K, -1)

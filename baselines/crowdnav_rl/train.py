@@ -4,7 +4,8 @@
     python -m baselines.crowdnav_rl.train rl_network=height total_steps=2000000
 
 1. Warm start (skipped with ``bc.episodes=0``): behaviour cloning from the ORCA robot
-   (:mod:`.imitation`) on training scenes, then the Gaussian's log-std is set to ``init_log_std``.
+   (:mod:`.imitation`) on training scenes and ``bc.dagger_rounds`` DAgger rounds, then the
+   Gaussian's log-std is set to ``init_log_std``.
 2. Recurrent PPO (:mod:`.ppo`) on ``num_envs`` training crowds (:mod:`.crowds`: the
    ``random_crowd`` distribution, training seeds from ``train_seed``, the DS-RNN reward, holonomic
    actions tracked by the unicycle), ``rollout_steps`` per update.  The first
@@ -35,7 +36,7 @@ from omegaconf import DictConfig, OmegaConf
 from baselines.crowdnav_rl.crowds import TrainingCrowds, dsrnn_reward, training_scene
 from baselines.crowdnav_rl.evaluation import validate
 from baselines.crowdnav_rl.features import ObservationEncoder
-from baselines.crowdnav_rl.imitation import behaviour_cloning, collect_orca_demos
+from baselines.crowdnav_rl.imitation import behaviour_cloning, collect_dagger, collect_orca_demos
 from baselines.crowdnav_rl.logs import ScalarLogger, append_row, plot_validation
 from baselines.crowdnav_rl.networks import NETWORKS, build_network, parameter_count
 from baselines.crowdnav_rl.policy import RecurrentPolicy, checkpoint_dict, to_tensors
@@ -166,6 +167,16 @@ class Trainer:
             self.log("bc.csv", {"stage": "demos", **rates, "seconds": time.perf_counter() - t0})
             behaviour_cloning(self.net, demos, int(bc.epochs), int(bc.batch_episodes), float(bc.lr),
                               int(self.cfg.seed), log=lambda r: self.log("bc.csv", r))
+            for rnd in range(int(bc.dagger_rounds)):
+                first = int(self.cfg.train_seed) + int(bc.seed_offset) + int(bc.episodes) + rnd * int(bc.dagger_episodes)
+                self.net.eval()
+                more, rates = collect_dagger(self.policy(), int(bc.dagger_episodes), first, self.encoder,
+                                             self.sim_config, float(bc.safety_inflation))
+                self.net.train()
+                demos += more
+                self.log("bc.csv", {"stage": f"dagger{rnd + 1}", **rates, "seconds": time.perf_counter() - t0})
+                behaviour_cloning(self.net, demos, int(bc.dagger_epochs), int(bc.batch_episodes), float(bc.lr),
+                                  int(self.cfg.seed) + rnd + 1, log=lambda r: self.log("bc.csv", r))
             self.seconds += time.perf_counter() - t0
         if not self.net.discrete and self.cfg.init_log_std is not None:
             with torch.no_grad():
@@ -260,8 +271,9 @@ class Trainer:
             dst = Path(str(self.cfg.export_to))
             dst.parent.mkdir(parents=True, exist_ok=True)
             shutil.copyfile(self.out / "best.pt", dst)
-        return {"step": self.step, **{k: v for k, v in self.best.items() if isinstance(v, (int, float))
-                                      and not (isinstance(v, float) and math.isnan(v))}}
+        best = {("best_step" if k == "step" else k): v for k, v in self.best.items()
+                if isinstance(v, (int, float)) and not (isinstance(v, float) and math.isnan(v))}
+        return {**best, "step": self.step}
 
 
 def train(cfg: DictConfig) -> dict:
