@@ -168,7 +168,8 @@ class Trainer:
             behaviour_cloning(self.net, demos, int(bc.epochs), int(bc.batch_episodes), float(bc.lr),
                               int(self.cfg.seed), log=lambda r: self.log("bc.csv", r))
             for rnd in range(int(bc.dagger_rounds)):
-                first = int(self.cfg.train_seed) + int(bc.seed_offset) + int(bc.episodes) + rnd * int(bc.dagger_episodes)
+                first = (int(self.cfg.train_seed) + int(bc.seed_offset) + int(bc.episodes)
+                         + rnd * int(bc.dagger_episodes))
                 self.net.eval()
                 more, rates = collect_dagger(self.policy(), int(bc.dagger_episodes), first, self.encoder,
                                              self.sim_config, float(bc.safety_inflation))
