@@ -685,9 +685,45 @@ def _orca_kernel(pos, vel, pref, radius, max_speed, active, dt, neighbor_dist, m
         out[a, 0], out[a, 1] = nx, ny
 
 
+@njit(cache=True)
+def _orca_scenes_kernel(pos, vel, pref, radius, max_speed, offsets, dt, neighbor_dist, max_neighbors, tau, tau_obst,
+                        ov, onext, oprev, odir, oconvex, out):
+    active = np.ones(pos.shape[0], dtype=np.bool_)
+    for s in range(offsets.shape[0] - 1):
+        lo, hi = offsets[s], offsets[s + 1]
+        if hi > lo:
+            _orca_kernel(pos[lo:hi], vel[lo:hi], pref[lo:hi], radius[lo:hi], max_speed[lo:hi], active[lo:hi], dt,
+                         neighbor_dist, max_neighbors, tau, tau_obst, ov, onext, oprev, odir, oconvex, out[lo:hi])
+
+
 # ---------------------------------------------------------------------------------------------
 # Public API
 # ---------------------------------------------------------------------------------------------
+
+
+def orca_velocities_scenes(positions, velocities, pref_velocities, radii, max_speeds, offsets, dt,
+                           params: OrcaParams = OrcaParams()) -> np.ndarray:
+    """:func:`orca_velocities` of several independent scenes without obstacles, in one compiled call.
+
+    The agents of scene ``s`` are rows ``offsets[s]:offsets[s + 1]`` of the ``[N, 2]`` / ``[N]`` arrays;
+    every agent is active and sees only the agents of its own scene, so each scene's rows are exactly
+    what :func:`orca_velocities` returns for that scene alone.
+    """
+    pos = _vec_array(positions, "positions", None)
+    n = pos.shape[0]
+    vel = _vec_array(velocities, "velocities", n)
+    pref = _vec_array(pref_velocities, "pref_velocities", n)
+    rad = _scalar_array(radii, "radii", n)
+    vmax = _scalar_array(max_speeds, "max_speeds", n)
+    off = np.ascontiguousarray(offsets, dtype=np.int64)
+    if off.ndim != 1 or off.shape[0] < 1 or off[0] != 0 or off[-1] != n or np.any(np.diff(off) < 0):
+        raise ValueError(f"offsets must rise from 0 to the number of agents {n}, got {off!r}")
+    out = np.empty((n, 2))
+    e = _EMPTY_OBSTACLES
+    _orca_scenes_kernel(pos, vel, pref, rad + params.radius_margin, vmax, off, float(dt), float(params.neighbor_dist),
+                        int(params.max_neighbors), float(params.time_horizon), float(params.time_horizon_obst),
+                        e.vertices, e.next, e.prev, e.unit_dir, e.is_convex, out)
+    return out
 
 
 def _writable(arr: np.ndarray) -> np.ndarray:

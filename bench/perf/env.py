@@ -167,3 +167,32 @@ def bench_scenes(num_scenes: int = 100, first: int = 5000) -> None:
                 ["training scene ms", "limit ms", "aggregate 500 rows x 10,000 resamples s", "limit s"],
                 [[1e3 * per_scene, "<= 20", t_agg, "<= 5"]])
 
+
+
+def bench_vector_env(sizes=(1, 4, 16, 64), steps: int = 300, seed: int = 0) -> None:
+    """``SyncVectorEnv`` over ``CrowdNavEnv`` vs :class:`envs.vector_env.CrowdNavVectorEnv` on ``random_crowd``,
+    side by side in one process: median wall time of one vector step (random actions, autoreset on)."""
+    import gymnasium as gym
+
+    from envs.crowd_env import CrowdNavEnv
+    from envs.vector_env import CrowdNavVectorEnv
+
+    rows = []
+    for B in sizes:
+        envs = {"SyncVectorEnv": gym.vector.SyncVectorEnv([lambda: CrowdNavEnv("random_crowd") for _ in range(B)]),
+                "CrowdNavVectorEnv": CrowdNavVectorEnv(B, "random_crowd")}
+        med = {}
+        for name, env in envs.items():
+            rng = np.random.default_rng(seed)
+            env.reset(seed=seed)
+            times = []
+            for _ in range(steps):
+                a = np.stack([rng.uniform(0, 1, B), rng.uniform(-2, 2, B)], axis=1).astype(np.float32)
+                t0 = time.perf_counter()
+                env.step(a)
+                times.append(time.perf_counter() - t0)
+            med[name] = float(np.median(times))
+        s, v = med["SyncVectorEnv"], med["CrowdNavVectorEnv"]
+        rows.append([B, 1e3 * s, B / s, 1e3 * v, B / v, s / v])
+    print_table("Vector environment step (random_crowd, random actions): SyncVectorEnv vs CrowdNavVectorEnv",
+                ["scenes", "sync ms/step", "sync steps/s", "vector ms/step", "vector steps/s", "speed-up"], rows)
