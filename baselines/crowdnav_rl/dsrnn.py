@@ -79,9 +79,11 @@ class DSRNN(RecurrentActorCritic):
         B, K = mask.shape
         h_s = h_s[:, :K]  # a state with more slots than the inputs (all empty) is cut to the inputs' slots
         h_t = self.temporal_rnn(torch.relu(self.temporal_embed(inputs["temporal_edge"])), h_t)
-        e_s = torch.relu(self.spatial_embed(inputs["spatial_edges"]))  # [B, K, 64]
-        h_s = self.spatial_rnn(e_s.reshape(B * K, -1), h_s.reshape(B * K, -1)).reshape(B, K, -1)
-        h_s = h_s * mask.unsqueeze(-1)  # a padded slot holds no state
+        # the shared spatial edge GRU runs on the real edges only; a padded slot holds no state
+        real = mask.reshape(-1) > 0
+        e_s = torch.relu(self.spatial_embed(inputs["spatial_edges"].reshape(B * K, -1)[real]))
+        h_real = self.spatial_rnn(e_s, h_s.reshape(B * K, -1)[real])
+        h_s = torch.zeros(B * K, self.edge_hidden, dtype=h_real.dtype).index_put((real,), h_real).reshape(B, K, -1)
         a = self.edge_attention(h_t, h_s, mask)
         attended = torch.einsum("bk,bkh->bh", a, h_s)
         robot = torch.relu(self.robot_embed(self.robot_reduce(inputs["robot_node"])))

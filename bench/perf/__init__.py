@@ -2,6 +2,7 @@
 
     python -m bench.perf env          # ORCA step, env step + observation, env steps/s
     python -m bench.perf vecenv       # SyncVectorEnv vs the vectorised CrowdNavVectorEnv at 1-64 scenes
+    python -m bench.perf rl           # DS-RNN / HEIGHT / NaviSTAR: parameters, forward, PPO update
     python -m bench.perf overhead     # evaluator overhead only (ORCA baseline) and the 500-episode job
     python -m bench.perf joblib       # SFM + ORCA multirun: basic launcher vs joblib on 2 processes
     python -m bench.perf sogudiff     # one SoGuDiff planning step, per stage; act_batch vs act
@@ -31,7 +32,7 @@ SECTIONS = {
     "env": ("env", "bench_env"), "overhead": ("env", "bench_overhead"), "joblib": ("env", "bench_joblib"),
     "scenes": ("env", "bench_scenes"), "sogudiff": ("sogudiff", "bench_sogudiff"),
     "escape": ("sogudiff", "bench_escape"), "refill": ("sogudiff", "bench_refill"), "value": ("value", "bench_value"),
-    "vecenv": ("env", "bench_vector_env"),
+    "vecenv": ("env", "bench_vector_env"), "rl": ("rl", "bench_rl"),
 }
 
 
