@@ -35,15 +35,16 @@ ppo:                     # DS-RNN's PPO
   entropy_coef: 0.0
   max_grad_norm: 0.5
 bc:                      # behaviour cloning from the ORCA robot (0 episodes: no warm start)
-  episodes: 800
+  episodes: 600
   epochs: 6
   batch_episodes: 8
+  noise_std: 0.3         # DART: the expert executes its velocity plus this noise (m/s), labels stay clean
   lr: 1.0e-3
   safety_inflation: 0.15
   seed_offset: 10000000  # demonstration seeds train_seed + seed_offset + k
-  dagger_rounds: 0       # rounds of: run the network, label its states with ORCA's velocity, clone again
-  dagger_episodes: 300
-  dagger_epochs: 3
+  dagger_rounds: 1       # rounds of: run the network, label its states with ORCA's velocity, clone again
+  dagger_episodes: 200
+  dagger_epochs: 2
 hydra:
   run:
     dir: ${out_dir}/.hydra

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 import torch
 
-from baselines.crowdnav_rl.crowds import training_scene
+from baselines.crowdnav_rl.crowds import clip_speed, training_scene
 from baselines.crowdnav_rl.features import ObservationEncoder
 from baselines.crowdnav_rl.policy import RecurrentPolicy, to_tensors
 from baselines.crowdnav_rl.recurrent import RecurrentActorCritic
@@ -36,11 +36,18 @@ class Demo:
 
 
 def collect_orca_demos(episodes: int, first_seed: int, encoder: ObservationEncoder, config: SimConfig,
-                       safety_inflation: float = 0.15) -> tuple[list[Demo], dict]:
-    """Run the ORCA robot on ``episodes`` training scenes; returns the successful ones and the outcome rates."""
+                       safety_inflation: float = 0.15, noise_std: float = 0.0, seed: int = 0
+                       ) -> tuple[list[Demo], dict]:
+    """Run the ORCA robot on ``episodes`` training scenes; returns the successful ones and the outcome rates.
+
+    With ``noise_std > 0`` the executed velocity is the expert's plus Gaussian noise (scaled back to
+    norm <= 1 m/s) while the label stays the expert's own velocity (DART, Laskey et al. 2017): the robot's
+    current velocity then no longer predicts the label, so the cloned network cannot just continue its
+    own motion (the "copycat" shortcut of behaviour cloning with history)."""
     from baselines.orca_planner import OrcaPlanner
 
     expert = OrcaPlanner(safety_inflation=safety_inflation)
+    rng = np.random.default_rng(seed)
     demos, outcomes = [], []
     for k in range(int(episodes)):
         scene = training_scene(first_seed + k)
@@ -54,7 +61,8 @@ def collect_orca_demos(episodes: int, first_seed: int, encoder: ObservationEncod
             v = np.asarray(expert.desired_velocity(obs, ctx), dtype=np.float64)
             steps.append(encoder.encode([obs], [k]))
             targets.append(v)
-            sim.step(*track_holonomic_velocity(v, obs.robot, config.dt, config.limits))
+            executed = clip_speed(v + rng.normal(scale=noise_std, size=2), 1.0) if noise_std > 0 else v
+            sim.step(*track_holonomic_velocity(executed, obs.robot, config.dt, config.limits))
         encoder.end(k)
         outcomes.append(sim.outcome)
         if sim.outcome is Outcome.SUCCESS:

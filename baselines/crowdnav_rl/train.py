@@ -4,7 +4,7 @@
     python -m baselines.crowdnav_rl.train rl_network=height total_steps=2000000
 
 1. Warm start (skipped with ``bc.episodes=0``): behaviour cloning from the ORCA robot
-   (:mod:`.imitation`) on training scenes and ``bc.dagger_rounds`` DAgger rounds, then the
+   (:mod:`.imitation`; executed with ``bc.noise_std`` noise, labelled without) on training scenes and ``bc.dagger_rounds`` DAgger rounds, then the
    Gaussian's log-std is set to ``init_log_std``.
 2. Recurrent PPO (:mod:`.ppo`) on ``num_envs`` training crowds (:mod:`.crowds`: the
    ``random_crowd`` distribution, training seeds from ``train_seed``, the DS-RNN reward, holonomic
@@ -163,7 +163,8 @@ class Trainer:
         if int(bc.episodes) > 0:
             t0 = time.perf_counter()
             demos, rates = collect_orca_demos(int(bc.episodes), int(self.cfg.train_seed) + int(bc.seed_offset),
-                                              self.encoder, self.sim_config, float(bc.safety_inflation))
+                                              self.encoder, self.sim_config, float(bc.safety_inflation),
+                                              float(bc.noise_std), int(self.cfg.seed))
             self.log("bc.csv", {"stage": "demos", **rates, "seconds": time.perf_counter() - t0})
             behaviour_cloning(self.net, demos, int(bc.epochs), int(bc.batch_episodes), float(bc.lr),
                               int(self.cfg.seed), log=lambda r: self.log("bc.csv", r))
