@@ -4,8 +4,8 @@
     python -m baselines.crowdnav_rl.train rl_network=height total_steps=2000000
 
 1. Warm start (skipped with ``bc.episodes=0``): behaviour cloning from the ORCA robot
-   (:mod:`.imitation`; executed with ``bc.noise_std`` noise, labelled without) on training scenes and ``bc.dagger_rounds`` DAgger rounds, then the
-   Gaussian's log-std is set to ``init_log_std``.
+   (:mod:`.imitation`; executed with ``bc.noise_std`` noise, labelled without) on training scenes
+   and ``bc.dagger_rounds`` DAgger rounds, then the Gaussian's log-std is set to ``init_log_std``.
 2. Recurrent PPO (:mod:`.ppo`) on ``num_envs`` training crowds (:mod:`.crowds`: the
    ``random_crowd`` distribution, training seeds from ``train_seed``, the DS-RNN reward, holonomic
    actions tracked by the unicycle), ``rollout_steps`` per update.  The first
