@@ -13,8 +13,12 @@ from typing import Optional
 def append_row(path: Path, row: dict) -> None:
     """Append ``row`` to the CSV ``path``; the header (the first row's keys) is written with the first row."""
     new = not path.exists()
+    if new:
+        fields = list(row)
+    else:
+        with open(path, newline="") as f:
+            fields = next(csv.reader(f))
     with open(path, "a", newline="") as f:
-        fields = list(row) if new else next(csv.reader(open(path)))
         w = csv.DictWriter(f, fieldnames=fields, restval="", extrasaction="ignore")
         if new:
             w.writeheader()

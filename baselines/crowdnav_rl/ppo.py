@@ -128,7 +128,7 @@ def ppo_update(net: RecurrentActorCritic, optimizer: torch.optim.Optimizer, roll
                 log_ratio = log_prob - old_lp
                 stats["approx_kl"].append(float(((log_ratio.exp() - 1) - log_ratio).mean()))
                 stats["clip_fraction"].append(float(((log_ratio.exp() - 1).abs() > cfg.clip).float().mean()))
-            stats["policy_loss"].append(float(p_loss))
-            stats["value_loss"].append(float(v_loss))
-            stats["entropy"].append(float(ent))
+            stats["policy_loss"].append(p_loss.item())
+            stats["value_loss"].append(v_loss.item())
+            stats["entropy"].append(ent.item())
     return {k: float(np.mean(v)) for k, v in stats.items()}
