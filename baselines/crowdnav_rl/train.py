@@ -230,7 +230,7 @@ class Trainer:
                 "train_sr": sum(o == Outcome.SUCCESS.value for o, _, _ in rec) / n,
                 "train_cr": sum(o in (Outcome.COLLISION.value, Outcome.COLLISION_MAP.value) for o, _, _ in rec) / n,
                 "train_return": float(np.mean([r for _, _, r in rec])) if rec else float("nan"),
-                **stats, "std": float(self.net.log_std.exp().mean()) if not self.net.discrete else float("nan"),
+                **stats, "std": self.net.log_std.exp().mean().item() if not self.net.discrete else float("nan"),
                 "rollout_s": t_roll, "update_s": t_upd, "seconds": self.seconds}
 
     def run(self) -> dict:
