@@ -216,6 +216,8 @@ def test_training_resumes_and_the_planner_loads_its_checkpoint(tmp_path, capsys,
     log = pd.read_csv(run / "train.csv")
     assert list(log["stage"][:1]) == ["critic_warmup"] and set(log["stage"][1:]) == {"ppo"}
     assert list(pd.read_csv(run / "val.csv")["step"]) == [0, 10, 20]
+    bc = pd.read_csv(run / "bc.csv")
+    assert list(bc["stage"]) == ["demos", "bc", "dagger1", "bc"] and bc["bc_loss"].notna().sum() == 2
     cfg.total_steps = 30
     out = train(cfg)
     err = capsys.readouterr().err

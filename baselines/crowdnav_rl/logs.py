@@ -7,14 +7,15 @@ from __future__ import annotations
 import csv
 import math
 from pathlib import Path
-from typing import Optional
+from typing import Optional, Sequence
 
 
-def append_row(path: Path, row: dict) -> None:
-    """Append ``row`` to the CSV ``path``; the header (the first row's keys) is written with the first row."""
+def append_row(path: Path, row: dict, columns: Optional[Sequence[str]] = None) -> None:
+    """Append ``row`` to the CSV ``path``; the header (``columns``, else the first row's keys) is written with
+    the first row, and later rows fill the columns they have."""
     new = not path.exists()
     if new:
-        fields = list(row)
+        fields = list(columns) if columns is not None else list(row)
     else:
         with open(path, newline="") as f:
             fields = next(csv.reader(f))

@@ -45,6 +45,8 @@ from envs.simulator import SimConfig
 from envs.types import Outcome
 from planners.apps import print_summary, run_app
 
+#: Columns of ``bc.csv`` (demonstrations, DAgger rounds and cloning epochs fill different ones).
+BC_COLUMNS = ("stage", "epoch", "bc_loss", "expert_sr", "expert_cr", "policy_sr", "policy_cr", "demos", "seconds")
 #: Config keys that may change between a run and its resume.
 RESUMABLE_KEYS = ("total_steps", "checkpoint_minutes", "export_to", "threads", "out_dir")
 
@@ -100,7 +102,7 @@ class Trainer:
 
     # -- logging and checkpoints ---------------------------------------------------------------
     def log(self, file: str, row: dict) -> None:
-        append_row(self.out / file, row)
+        append_row(self.out / file, row, BC_COLUMNS if file == "bc.csv" else None)
         print(f"[train_rl {self.name}] " + " ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
                                                     for k, v in row.items()), file=sys.stderr, flush=True)
 
