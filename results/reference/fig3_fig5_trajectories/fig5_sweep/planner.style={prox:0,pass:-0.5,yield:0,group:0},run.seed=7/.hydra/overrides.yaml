@@ -1,0 +1,4 @@
+- run.seed=7
+- planner.style={prox:0,pass:-0.5,yield:0,group:0}
+- experiment=fig_sweep
+- run.progress=False
