@@ -121,6 +121,7 @@ PRESETS = {
         ('sicnav', {'label': 'sicnav (non-reactive lower level)', 'planner.robot_in_lower_level': False}, '711883f28ce2f44d'),
         ('sicnav_np', {}, 'db48fd9485326dad'),
         ('mpc_cvmm', {}, '5f7d222ced16418a'),
+        ('dsrnn', {}, '3d0fe027c87d4e65'),
         ('straight', {}, '4811eeb5a947d0b0'),
     ]),
     'table1': ({'name': 'table1'}, [0], [
