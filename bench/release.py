@@ -37,6 +37,8 @@ import yaml
 REPO_ROOT = Path(__file__).resolve().parent.parent
 CONF_DIR = REPO_ROOT / "conf"
 MANIFEST = "MANIFEST.yaml"
+#: Episodes shown per row on a canonical artefact's results page (their GIFs are committed with it).
+RELEASE_PAGE_EPISODES = 2
 
 
 @dataclass
@@ -406,7 +408,7 @@ def write_artefact_report(artefact: Artefact, root: Path) -> None:
     folder = root / artefact.name
     if not any(folder.rglob("episodes.parquet")):
         return
-    write_report(folder)
+    write_report(folder, max_episodes=RELEASE_PAGE_EPISODES)
     if artefact.pool_with:
         from bench.release_docs import pooled_pareto
 

@@ -2,7 +2,7 @@ artefact: circle_crossing
 title: 'The baselines out of their training distribution: CrowdNav''s circle_crossing (5 pedestrians through the centre)'
 command: python -m bench.release --only circle_crossing
 runs:
-- python -m bench.evaluate -m planner=orca,sfm,cadrl,lstm_rl,sarl,rgl suite=circle_crossing hydra.sweep.dir=reference/circle_crossing
+- python -m bench.evaluate -m planner=orca,sfm,cadrl,lstm_rl,sarl,rgl suite=circle_crossing hydra.sweep.dir=results/reference/circle_crossing
 status: complete
 episodes: 3000
 planned_episodes: 3000

@@ -2,7 +2,7 @@ artefact: table1
 title: 'Table I: every planner on the 500 random_crowd scenes'
 command: python -m bench.release --only table1
 runs:
-- python -m bench.evaluate -m experiment=table1 hydra.sweep.dir=reference/table1
+- python -m bench.evaluate -m experiment=table1 hydra.sweep.dir=results/reference/table1
 status: complete
 episodes: 5500
 planned_episodes: 5500

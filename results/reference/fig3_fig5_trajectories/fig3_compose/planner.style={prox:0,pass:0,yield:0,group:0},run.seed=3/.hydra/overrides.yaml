@@ -1,0 +1,4 @@
+- run.seed=3
+- planner.style={prox:0,pass:0,yield:0,group:0}
+- experiment=fig_compose
+- run.progress=False

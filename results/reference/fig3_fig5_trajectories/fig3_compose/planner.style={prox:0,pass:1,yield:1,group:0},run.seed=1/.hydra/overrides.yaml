@@ -1,0 +1,4 @@
+- run.seed=1
+- planner.style={prox:0,pass:1,yield:1,group:0}
+- experiment=fig_compose
+- run.progress=False

@@ -1,0 +1,4 @@
+- run.seed=0
+- planner.style={prox:1,pass:-1,yield:-1,group:0}
+- experiment=fig_compose
+- run.progress=False

@@ -1,0 +1,4 @@
+- run.seed=4
+- planner.style={prox:1,pass:1,yield:1,group:1}
+- experiment=fig_compose
+- run.progress=False
