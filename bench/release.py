@@ -37,6 +37,8 @@ import yaml
 REPO_ROOT = Path(__file__).resolve().parent.parent
 CONF_DIR = REPO_ROOT / "conf"
 MANIFEST = "MANIFEST.yaml"
+#: The bench.report tables an artefact's section of docs/results.md can show.
+ARTEFACT_TABLES = ("comparison", "style", "category")
 #: Episodes shown per row on a canonical artefact's results page (their GIFs are committed with it).
 RELEASE_PAGE_EPISODES = 2
 
@@ -52,13 +54,15 @@ class Run:
 @dataclass
 class Artefact:
     """One folder of the canonical set: its runs, the artefacts whose rows its figures pool (``pool_with``,
-    Fig. 4 with Table I) and the README table built from it (``readme_table``: label, name, paper row)."""
+    Fig. 4 with Table I), the README table built from it (``readme_table``: label, name, paper row) and the
+    tables its section of ``docs/results.md`` shows (``tables``)."""
 
     name: str
     title: str
     runs: list[Run]
     pool_with: list[str] = field(default_factory=list)
     readme_table: list[dict] = field(default_factory=list)
+    tables: list[str] = field(default_factory=lambda: ["comparison"])
 
 
 @dataclass
@@ -97,7 +101,10 @@ def load_plan(path: Optional[Path] = None) -> list[Artefact]:
         table = list(spec.get("readme_table", []) or [])
         if not all(isinstance(r, dict) and {"label", "name"} <= set(r) for r in table):
             raise ValueError(f"{path}: {name}.readme_table rows need 'label' (the rows' planner_label) and 'name'")
-        out.append(Artefact(str(name), str(spec.get("title", name)), runs, pool, table))
+        tables = list(spec.get("tables", ["comparison"]) or [])
+        if any(t not in ARTEFACT_TABLES for t in tables):
+            raise ValueError(f"{path}: {name}.tables = {tables}: each must be one of {ARTEFACT_TABLES}")
+        out.append(Artefact(str(name), str(spec.get("title", name)), runs, pool, table, tables))
     return out
 
 

@@ -1,10 +1,10 @@
 """``docs/results.md``: the results page of the canonical set, generated from its stored rows, never edited.
 
-For each artefact of ``conf/release.yaml`` the page gives its status against the plan (episodes stored and
-planned, from its ``MANIFEST.yaml``), the machines and wall time it took, and its tables as
-:mod:`bench.report` computes them (means with 95 % scene-bootstrap intervals).  An artefact that is still
-partial is shown with its partial numbers and says so.  Also draws the figures that pool two artefacts
-(Fig. 4: SoGuDiff's prox sweep with Table I's rows).
+For each artefact of ``conf/release.yaml`` the page gives its status against the plan (episodes stored in its
+folder against the expanded plan), the machines and wall time its ``MANIFEST.yaml`` records, and the tables
+its ``tables:`` names as :mod:`bench.report` computes them (means with 95 % scene-bootstrap intervals).  An
+artefact that is still partial is shown with its partial numbers and says so.  Also draws the figures that
+pool two artefacts (Fig. 4: SoGuDiff's prox sweep with Table I's rows).
 """
 
 from __future__ import annotations
@@ -16,11 +16,6 @@ import pandas as pd
 
 from bench import report
 from bench.release import MANIFEST, Artefact, read_manifest
-
-#: Which tables of bench.report each artefact shows (default: the comparison table).
-ARTEFACT_TABLES = {"table2": ("style",), "table3": ("style",), "table4": ("style",), "fig4_pareto": ("style",),
-                   "fig3_fig5_trajectories": (), "deploy": ("comparison",), "table1": ("comparison",)}
-
 
 def pooled_frame(artefact: Artefact, root: Path) -> pd.DataFrame:
     """The artefact's rows and those of the artefacts it pools with (rows of one config counted once)."""
@@ -96,8 +91,9 @@ def artefact_section(artefact: Artefact, root: Path, docs_dir: Path, counts: tup
         lines.append("The numbers below are over the episodes stored so far and will move as the rest is run.")
     lines.append("")
     df = pooled_frame(artefact, root) if artefact.pool_with else report.load_results(folder)
-    for kind in ARTEFACT_TABLES.get(artefact.name, ("comparison",)):
-        builder = {"comparison": report.comparison_table, "style": report.style_table}[kind]
+    for kind in artefact.tables:
+        builder = {"comparison": report.comparison_table, "style": report.style_table,
+                   "category": report.category_table}[kind]
         lines += [report.to_markdown(builder(df, n_boot=n_boot)), ""]
     figures = sorted(folder.rglob("report/figures/*.png"))
     wanted = [p for p in figures if p.stem.startswith(("fig_sweep", "fig_compose", "pareto_pooled"))]

@@ -3,7 +3,7 @@
 # Each artefact is one or more multiruns of `python -m bench.evaluate -m <overrides>`; a run with `dir:`
 # writes into that sub-folder of the artefact. Artefacts run in the order listed: the cheap headline first.
 # A later issue adds its rows by adding a run (or a planner to a preset): the stored rows are kept, only the
-# new jobs run.
+# new jobs run. `tables:` names the bench.report tables docs/results.md shows for it (default: comparison).
 artefacts:
   table1:
     title: "Table I: every planner on the 500 random_crowd scenes"
@@ -28,6 +28,7 @@ artefacts:
       - overrides: ["planner=orca,sfm,cadrl,lstm_rl,sarl,rgl", suite=circle_crossing]
   fig3_fig5_trajectories:
     title: "Fig. 3 and Fig. 5: closed-loop trajectories over 10 seeds on four geometric scenes"
+    tables: []
     runs:
       - dir: fig5_sweep
         overrides: [experiment=fig_sweep]
@@ -35,18 +36,22 @@ artefacts:
         overrides: [experiment=fig_compose]
   table2:
     title: "Table II: each style axis at -1, -0.5, +0.5, +1 and neutral on the 500 geometric scenes"
+    tables: [style]
     runs:
       - overrides: [experiment=table2_single_axis, suite=geometric]
   table3:
     title: "Table III: the six composed styles on the 500 geometric scenes"
+    tables: [style]
     runs:
       - overrides: [experiment=table3_composition, suite=geometric]
   table4:
     title: "Table IV: guidance, training and projection ablations on the 500 geometric scenes"
+    tables: [style]
     runs:
       - overrides: [experiment=table4_ablations, suite=geometric]
   fig4_pareto:
     title: "Fig. 4: TTG vs PSI on random_crowd, SoGuDiff's prox axis against the baselines of Table I"
+    tables: [style]
     # prox = 0 and the baselines are Table I's rows (same configs, same episodes); the figure pools both
     pool_with: [table1]
     runs:

@@ -162,3 +162,8 @@ def test_the_readme_block_is_rebuilt_from_the_stored_rows(tmp_path):
     assert f"| ORCA | {orca['sr']:.1f}/{orca['tr']:.1f}/{orca['cr']:.1f}/{orca['er']:.1f} | {orca['ttg']:.2f} |" in text
     assert "| 98/0/2 |" in text and "No stored rows yet: Missing planner." in text
     assert "[manifest](ref/tiny/MANIFEST.yaml)" in text
+
+
+def test_an_unknown_table_is_refused(tmp_path):
+    with pytest.raises(ValueError, match="tables"):
+        release.load_plan(_plan(tmp_path, "artefacts:\n  a: {tables: [pareto], runs: [{overrides: [planner=orca]}]}"))
