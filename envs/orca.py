@@ -709,12 +709,8 @@ def orca_velocities_scenes(positions, velocities, pref_velocities, radii, max_sp
     every agent is active and sees only the agents of its own scene, so each scene's rows are exactly
     what :func:`orca_velocities` returns for that scene alone.
     """
-    pos = _vec_array(positions, "positions", None)
+    pos, vel, pref, rad, vmax = _agent_arrays(positions, velocities, pref_velocities, radii, max_speeds)
     n = pos.shape[0]
-    vel = _vec_array(velocities, "velocities", n)
-    pref = _vec_array(pref_velocities, "pref_velocities", n)
-    rad = _scalar_array(radii, "radii", n)
-    vmax = _scalar_array(max_speeds, "max_speeds", n)
     off = np.ascontiguousarray(offsets, dtype=np.int64)
     if off.ndim != 1 or off.shape[0] < 1 or off[0] != 0 or off[-1] != n or np.any(np.diff(off) < 0):
         raise ValueError(f"offsets must rise from 0 to the number of agents {n}, got {off!r}")
@@ -758,6 +754,15 @@ def _scalar_array(value, name: str, n: int) -> np.ndarray:
     return arr
 
 
+def _agent_arrays(positions, velocities, pref_velocities, radii, max_speeds):
+    """The agents' inputs checked and as contiguous float arrays: positions, velocities and preferred velocities
+    ``[N, 2]``, radii and maximum speeds ``[N]``, N taken from ``positions``."""
+    pos = _vec_array(positions, "positions", None)
+    n = pos.shape[0]
+    return (pos, _vec_array(velocities, "velocities", n), _vec_array(pref_velocities, "pref_velocities", n),
+            _scalar_array(radii, "radii", n), _scalar_array(max_speeds, "max_speeds", n))
+
+
 def preferred_velocities(positions, goals, pref_speeds=None) -> np.ndarray:
     """CrowdNav's preferred velocity ``(goal - pos) / max(|goal - pos|, 1)``.
 
@@ -786,12 +791,8 @@ def orca_velocities(positions, velocities, pref_velocities, radii, max_speeds, d
     Inactive agents (e.g. a visible robot) still act as neighbours of the others,
     and their rows return their current velocity unchanged.
     """
-    pos = _vec_array(positions, "positions", None)
+    pos, vel, pref, rad, vmax = _agent_arrays(positions, velocities, pref_velocities, radii, max_speeds)
     n = pos.shape[0]
-    vel = _vec_array(velocities, "velocities", n)
-    pref = _vec_array(pref_velocities, "pref_velocities", n)
-    rad = _scalar_array(radii, "radii", n)
-    vmax = _scalar_array(max_speeds, "max_speeds", n)
     if not (isinstance(dt, (int, float, np.floating, np.integer)) and math.isfinite(dt) and dt > 0):
         raise ValueError(f"dt must be a positive finite number, got {dt!r}")
     if not isinstance(params, OrcaParams):
