@@ -1,0 +1,93 @@
+artefact: table2
+title: 'Table II: each style axis at -1, -0.5, +0.5, +1 and neutral on the 500 geometric scenes'
+command: python -m bench.release --only table2
+runs:
+- python -m bench.evaluate -m experiment=table2_single_axis suite=geometric hydra.sweep.dir=results/reference/table2
+status: partial
+episodes: 1148
+planned_episodes: 8500
+wall_time_s: 0
+checkpoints:
+  baselines/crowdnav_rl/checkpoints/dsrnn.pt: 2b4f60b5c01477a8
+  baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
+  baselines/value_rl/checkpoints/lstm_rl.pt: fe204499c4050d84
+  baselines/value_rl/checkpoints/rgl.pt: 210167d5cfb0589e
+  baselines/value_rl/checkpoints/sarl.pt: a8047a780f2347b3
+  planners/sogudiff/checkpoints/sogudiff_default.pt: cac4f59e547eae55
+  planners/sogudiff/checkpoints/sogudiff_joint.pt: 18eefea62cf365bf
+  planners/sogudiff/checkpoints/sogudiff_pass.pt: e11ee9e124d8f268
+pool_with: []
+jobs:
+  planner.style={prox:0,pass:0,yield:0,group:0},suite=geometric:
+    episodes: 500
+    planned: 500
+    label: sogudiff (neutral)
+    config_hash: e1f721551106
+    suite:
+    - geometric
+    commits:
+    - 47d26e347186
+    errors: 0
+  planner.style={prox:-1,pass:0,yield:0,group:0},suite=geometric:
+    episodes: 500
+    planned: 500
+    label: sogudiff (prox=-1)
+    config_hash: 87f12c19c0d4
+    suite:
+    - geometric
+    commits:
+    - 47d26e347186
+    errors: 0
+  planner.style={prox:-0.5,pass:0,yield:0,group:0},suite=geometric:
+    episodes: 148
+    planned: 500
+    label: sogudiff (prox=-0.5)
+    config_hash: 6ddc7dc5a021
+    suite:
+    - geometric
+    commits:
+    - 47d26e347186
+    errors: 0
+  planner.style={prox:0.5,pass:0,yield:0,group:0},suite=geometric:
+    episodes: 0
+    planned: 500
+  planner.style={prox:1,pass:0,yield:0,group:0},suite=geometric:
+    episodes: 0
+    planned: 500
+  planner.style={prox:0,pass:-1,yield:0,group:0},suite=geometric:
+    episodes: 0
+    planned: 500
+  planner.style={prox:0,pass:-0.5,yield:0,group:0},suite=geometric:
+    episodes: 0
+    planned: 500
+  planner.style={prox:0,pass:0.5,yield:0,group:0},suite=geometric:
+    episodes: 0
+    planned: 500
+  planner.style={prox:0,pass:1,yield:0,group:0},suite=geometric:
+    episodes: 0
+    planned: 500
+  planner.style={prox:0,pass:0,yield:-1,group:0},suite=geometric:
+    episodes: 0
+    planned: 500
+  planner.style={prox:0,pass:0,yield:-0.5,group:0},suite=geometric:
+    episodes: 0
+    planned: 500
+  planner.style={prox:0,pass:0,yield:0.5,group:0},suite=geometric:
+    episodes: 0
+    planned: 500
+  planner.style={prox:0,pass:0,yield:1,group:0},suite=geometric:
+    episodes: 0
+    planned: 500
+  planner.style={prox:0,pass:0,yield:0,group:-1},suite=geometric:
+    episodes: 0
+    planned: 500
+  planner.style={prox:0,pass:0,yield:0,group:-0.5},suite=geometric:
+    episodes: 0
+    planned: 500
+  planner.style={prox:0,pass:0,yield:0,group:0.5},suite=geometric:
+    episodes: 0
+    planned: 500
+  planner.style={prox:0,pass:0,yield:0,group:1},suite=geometric:
+    episodes: 0
+    planned: 500
+sessions: []
