@@ -304,7 +304,9 @@ def write_manifest(artefact: Artefact, root: Path, repo: Path, jobs: dict[str, l
         "episodes": stored_total,
         "planned_episodes": planned_total,
         "wall_time_s": round(sum(float(s.get("wall_time_s", 0.0)) for s in sessions), 1),
-        "checkpoints": checkpoint_hashes(repo),
+        # the hashes as of the last session that ran jobs here: a rewrite without one keeps what those rows used
+        "checkpoints": checkpoint_hashes(repo) if session is not None or not (old or {}).get("checkpoints")
+        else old["checkpoints"],
         "pool_with": artefact.pool_with,
         "jobs": job_entries,
         "sessions": sessions,
@@ -363,8 +365,9 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
             print(f"[release] a release (pid {holder}) is writing {root}: its manifests and reports are left to it; "
                   f"only the results page and the README are rebuilt")
         else:
-            for artefact in artefacts:
-                _finish_artefact(artefact, root, repo, jobs[artefact.name], None)
+            for artefact in artefacts:  # an artefact with no stored rows gets no folder
+                if any((root / artefact.name).rglob("episodes.parquet")):
+                    _finish_artefact(artefact, root, repo, jobs[artefact.name], None)
         _write_pages(plan, root, args)
         return 0
     failures = []
