@@ -37,6 +37,22 @@ def cpu_model() -> str:
     return platform.processor() or "unknown"
 
 
+def cpu_isa() -> list[str]:
+    """The vector extensions that decide which kernels are fast here: those of avx2, avx512f, avx512_bf16 and
+    amx_bf16 that /proc/cpuinfo lists (empty where it cannot be read)."""
+    try:
+        text = Path("/proc/cpuinfo").read_text()
+    except OSError:
+        return []
+    flags = next((line.split(":", 1)[1].split() for line in text.splitlines() if line.startswith("flags")), [])
+    return [f for f in ("avx2", "avx512f", "avx512_bf16", "amx_bf16") if f in flags]
+
+
+def cpu_description() -> str:
+    """``"<model name> (<extensions>)"``, the CPU named beside every timing."""
+    return f"{cpu_model()} ({', '.join(cpu_isa()) or 'no AVX2'})"
+
+
 def machine_info() -> dict:
     """CPU model, logical CPUs this process may use, OS and Python: enough to compare timings, no host name."""
     try:

@@ -181,18 +181,9 @@ def machine() -> dict:
     import numpy
     import torch
 
-    cpu = platform.processor() or platform.machine()
-    flags = ""
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name") and cpu in ("", platform.machine()):
-                cpu = line.split(":", 1)[1].strip()
-            if line.startswith("flags"):
-                flags = line
-                break
-    except OSError:
-        pass
-    isa = [f for f in ("avx2", "avx512f", "avx512_bf16", "amx_bf16") if f" {f}" in flags]
+    from bench.provenance import cpu_isa, cpu_model
+
+    cpu, isa = cpu_model(), cpu_isa()
     return {"cpu": cpu, "cores": os.cpu_count(), "isa": isa, "python": platform.python_version(),
             "torch": str(torch.__version__), "numpy": str(numpy.__version__)}
 

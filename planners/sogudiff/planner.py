@@ -5,8 +5,9 @@ One control step (paper Sec. IV-B/IV-C), per episode:
 1. robot-centric conditioning from the observation (start token = the carried-over
    (v0, omega0), ego-frame goal, the 10 nearest pedestrians with a mask, the local
    map crop);
-2. ``num_samples`` candidates from the guided DDIM sampler
-   (:class:`planners.sogudiff.runtime.sampler.GuidedSampler`; per-axis CFG of eq. (2) or
+2. ``num_samples`` candidates from the guided sampler
+   (:class:`planners.sogudiff.runtime.sampler.GuidedSampler`: the paper's 20 DDIM steps, or with
+   ``solver = dpmpp_2m`` fewer DPM-Solver++ steps; per-axis CFG of eq. (2) or
    joint CFG, all conditioning variants in one batched forward per denoising step);
 3. the selector (:func:`planners.sogudiff.selector.select`);
 4. the feasibility projection of eq. (3)
@@ -25,7 +26,7 @@ One control step (paper Sec. IV-B/IV-C), per episode:
 
 ``act_batch`` samples the candidates of all episodes in one model call (with ``backend = bf16``,
 batches of 4 or more run the compiled bfloat16 sampler of :mod:`planners.sogudiff.runtime.bf16`).  The
-style vector, per-axis weights, guidance mode, N and DDIM steps can change during
+style vector, per-axis weights, guidance mode, N and the sampler's steps can change during
 an episode (:meth:`set_style`, :meth:`configure`).  Per-stage latencies are
 reported through :meth:`step_info`; the plan and every candidate of the last step
 are kept for plots (:meth:`last_plan`, :meth:`last_candidates`).
@@ -124,7 +125,8 @@ class SoGuDiffPlanner(Planner):
                  scene_weight: float = 1.0, guidance_mode: str = "per_axis", normalize_weights: bool = True,
                  num_samples: int = 5, ddim_steps: int = 20, use_projection: bool = True, threads: int = 2,
                  backend: str = "fused", seed: int = 0, projection: Optional[dict] = None,
-                 retry_candidates: int = 0, evasive_stop: bool = False, escape_headings: int = 0):
+                 retry_candidates: int = 0, evasive_stop: bool = False, escape_headings: int = 0,
+                 solver: str = "ddim", timestep_spacing: str = "leading"):
         from planners.sogudiff.projection.ocp import FeasibilityProjection, ProjectionConfig
         from planners.sogudiff.runtime.sampler import GuidedSampler
 
@@ -147,7 +149,7 @@ class SoGuDiffPlanner(Planner):
         self._sampler_kwargs = dict(num_samples=int(num_samples), ddim_steps=int(ddim_steps), mode=guidance_mode,
                                     style_weight=style_weight, scene_weight=float(scene_weight),
                                     normalize_weights=bool(normalize_weights), threads=int(threads),
-                                    backend=backend)
+                                    backend=backend, solver=solver, timestep_spacing=timestep_spacing)
         self.sampler = GuidedSampler(str(path), **self._sampler_kwargs)
         self.projection = FeasibilityProjection(ProjectionConfig(**(projection or {})))
         self._episodes: dict[Any, _EpisodeState] = {}
@@ -176,7 +178,7 @@ class SoGuDiffPlanner(Planner):
 
     def configure(self, **changes) -> None:
         """Change guidance settings during an episode: style_weight, scene_weight, guidance_mode (as ``mode``),
-        normalize_weights, num_samples, ddim_steps."""
+        normalize_weights, num_samples, ddim_steps, solver, timestep_spacing."""
         kw = dict(self._sampler_kwargs)
         if "guidance_mode" in changes:
             changes["mode"] = changes.pop("guidance_mode")

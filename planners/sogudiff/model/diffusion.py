@@ -1,4 +1,4 @@
-"""DDPM training objective and DDIM sampling coefficients (paper Sec. IV-A, eq. (1)).
+"""DDPM training objective and the sampler's step coefficients (paper Sec. IV-A, eq. (1)).
 
 * Training: K = 100 steps, cosine schedule (diffusers ``squaredcos_cap_v2``, beta capped at 0.999),
   epsilon prediction, no sample clipping; ``L = E_{k, tau^0, eps} || eps - eps_theta(tau^k, k, c, s) ||^2``
@@ -11,6 +11,20 @@ the checkpoint, so sampling needs no diffusers import.  A deterministic DDIM ste
 sample and the noise estimate, ``x_prev = c_x x + c_eps eps``; :func:`ddim_coefficients` precomputes
 ``(c_x, c_eps)`` per step for the fused sampler (checked against :class:`DDIMScheduler.step` in the
 tests).
+
+A faster sampler (:func:`sampler_schedule`, ``solver = "dpmpp_2m"``) takes fewer, larger steps with the
+second-order multistep DPM-Solver++ (Lu et al. 2022, "DPM-Solver++", Sec. 4, the 2M update), made for
+guided sampling.  Its update is the DDIM step plus a correction along the change of the data prediction
+``d_k = (x_k - sigma_k eps_k) / alpha_k`` since the previous step::
+
+    x_{k+1} = c_x[k] x_k + c_eps[k] eps_k + c_d[k] (d_k - d_{k-1}),   c_d[k] = alpha_{k+1} (1 - e^{-h_k}) / (2 r_k)
+
+with ``lambda = log(alpha / sigma)``, ``h_k = lambda_{k+1} - lambda_k`` and ``r_k = h_{k-1} / h_k``;
+the first step (no previous prediction) and the last (to sigma = 0) are first order (``c_d = 0``), as
+in diffusers' ``DPMSolverMultistepScheduler`` with ``final_sigmas_type = "zero"``.  With ``c_d = 0`` the
+update is DDIM's exactly, so one kernel runs both.  The ``matched`` spacing starts at the paper
+sampler's first timestep (95 of 100) and spreads the steps evenly down to 0, so that the same initial
+noise is read at the same noise level and a few-step sampler approximates the paper sampler's path.
 """
 
 from __future__ import annotations
@@ -79,6 +93,71 @@ def ddim_coefficients(abar: np.ndarray, steps: int) -> tuple[np.ndarray, np.ndar
     c_x = np.sqrt(a_prev / a_t)
     c_eps = np.sqrt(1.0 - a_prev) - np.sqrt(a_prev) * np.sqrt(1.0 - a_t) / np.sqrt(a_t)
     return ts, c_x, c_eps
+
+
+SOLVERS = ("ddim", "dpmpp_2m")
+SPACINGS = ("leading", "matched")
+
+
+@dataclass(frozen=True)
+class SamplerSchedule:
+    """Per-step coefficients of the sampler's update (module docstring), all ``[S]``: timesteps ``t_k``,
+    ``c_x``, ``c_eps``, ``c_d`` (zero for DDIM) and ``alpha_k = sqrt(abar_t)``, ``sigma_k = sqrt(1 - abar_t)``
+    (for the data prediction ``d_k``)."""
+
+    timesteps: np.ndarray
+    c_x: np.ndarray
+    c_eps: np.ndarray
+    c_d: np.ndarray
+    alpha: np.ndarray
+    sigma: np.ndarray
+
+    @property
+    def multistep(self) -> bool:
+        """True when some step uses the previous data prediction (``c_d != 0``)."""
+        return bool(np.any(self.c_d != 0.0))
+
+
+def sampler_timesteps(num_train_timesteps: int, steps: int, spacing: str = "leading",
+                      reference_steps: int = 20) -> np.ndarray:
+    """``leading``: :func:`ddim_timesteps`; ``matched``: ``steps`` timesteps evenly from the first timestep of
+    the ``reference_steps``-step leading grid down to 0 (rounded; ``[95, 84, ..., 0]`` for 10 of 100)."""
+    if spacing not in SPACINGS:
+        raise ValueError(f"timestep_spacing = {spacing!r}; allowed: {list(SPACINGS)}")
+    if spacing == "leading":
+        return ddim_timesteps(num_train_timesteps, steps)
+    first = int(ddim_timesteps(num_train_timesteps, reference_steps)[0])
+    if not 1 <= int(steps) <= first + 1:
+        raise ValueError(f"ddim_steps = {steps!r}; allowed with the matched spacing: 1..{first + 1}")
+    if int(steps) == 1:
+        return np.array([first], dtype=np.int64)
+    return np.round(np.linspace(first, 0, int(steps))).astype(np.int64)
+
+
+def sampler_schedule(abar: np.ndarray, steps: int, solver: str = "ddim", spacing: str = "leading") -> SamplerSchedule:
+    """Coefficients of ``steps`` sampler steps (module docstring); ``solver = ddim, spacing = leading`` is
+    the paper's sampler (:func:`ddim_coefficients`)."""
+    if solver not in SOLVERS:
+        raise ValueError(f"solver = {solver!r}; allowed: {list(SOLVERS)}")
+    abar = np.asarray(abar, dtype=np.float64)
+    ts = sampler_timesteps(abar.shape[0], steps, spacing)
+    a_t = abar[ts]
+    if spacing == "leading":
+        prev = ts - abar.shape[0] // int(steps)
+        a_prev = np.where(prev >= 0, abar[np.maximum(prev, 0)], 1.0)
+    else:
+        a_prev = np.append(a_t[1:], 1.0)  # the last step goes to the clean sample (set_alpha_to_one)
+    c_x = np.sqrt(a_prev / a_t)
+    c_eps = np.sqrt(1.0 - a_prev) - np.sqrt(a_prev) * np.sqrt(1.0 - a_t) / np.sqrt(a_t)
+    c_d = np.zeros_like(c_x)
+    if solver == "dpmpp_2m":
+        lam = 0.5 * (np.log(a_t) - np.log1p(-a_t))  # lambda_k = log(alpha_k / sigma_k)
+        lam_next = 0.5 * (np.log(a_prev[:-1]) - np.log1p(-a_prev[:-1]))
+        h = lam_next - lam[:-1]  # h_k of the steps into a noisy level (all but the last)
+        for k in range(1, len(ts) - 1):
+            r = h[k - 1] / h[k]
+            c_d[k] = np.sqrt(a_prev[k]) * (1.0 - np.exp(-h[k])) / (2.0 * r)
+    return SamplerSchedule(timesteps=ts, c_x=c_x, c_eps=c_eps, c_d=c_d, alpha=np.sqrt(a_t), sigma=np.sqrt(1.0 - a_t))
 
 
 def q_sample(x0: torch.Tensor, t: torch.Tensor, noise: torch.Tensor, abar: torch.Tensor) -> torch.Tensor:

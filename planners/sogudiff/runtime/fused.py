@@ -304,11 +304,17 @@ def _k_attention(h, g, b, wq, wo, bo, heads, keys, values, bias, group, scenes):
     return out
 
 @_njit
-def _k_sample(x0, flat, table, plan, io, first_attention, film, time_terms, c_x, c_eps, kflat, kvtab, bias, coef,
-           s_, v_, n_):
-    """All DDIM steps: ``x0 [S*N, L, c_io]`` (patched, channels-last) -> final sample, same layout."""
+def _k_sample(x0, flat, table, plan, io, first_attention, film, time_terms, c_x, c_eps, c_d, alpha, sigma, kflat,
+              kvtab, bias, coef, s_, v_, n_):
+    """All sampler steps: ``x0 [S*N, L, c_io]`` (patched, channels-last) -> final sample, same layout.
+
+    The update is DDIM's, plus ``c_d[k] (d_k - d_{k-1})`` (DPM-Solver++ 2M) where some ``c_d`` is non-zero."""
     empty = np.empty(0, np.float32)
     x = x0.copy()
+    multistep = False
+    for step in range(c_d.shape[0]):
+        multistep = multistep or c_d[step] != 0.0
+    d_prev = np.zeros_like(x)
     n_tok = bias.shape[1]
     sets = s_ * v_
     for step in range(c_x.shape[0]):
@@ -381,7 +387,13 @@ def _k_sample(x0, flat, table, plan, io, first_attention, film, time_terms, c_x,
                         acc = 0.0
                         for v in range(v_):
                             acc += coef[s, v] * e[(s * v_ + v) * n_ + n, t, c]
-                        x[row, t, c] = c_x[step] * x[row, t, c] + c_eps[step] * acc
+                        if multistep:
+                            d = (x[row, t, c] - sigma[step] * acc) / alpha[step]
+                            x[row, t, c] = c_x[step] * x[row, t, c] + c_eps[step] * acc + c_d[step] * (
+                                d - d_prev[row, t, c])
+                            d_prev[row, t, c] = d
+                        else:
+                            x[row, t, c] = c_x[step] * x[row, t, c] + c_eps[step] * acc
     return x
 
 
@@ -480,7 +492,9 @@ class FusedRunner:
                                                                             2 * cfg.patch))
         with blas_threads(1):
             x = self.kernel(x0, p.flat, p.table, p.plan, p.io, p.first_attention, p.film, self.time_terms,
-                            np.asarray(g.c_x, np.float32), np.asarray(g.c_eps, np.float32), kflat,
+                            np.asarray(g.c_x, np.float32), np.asarray(g.c_eps, np.float32),
+                            np.asarray(g.c_d, np.float32), np.asarray(g.alpha, np.float32),
+                            np.asarray(g.sigma, np.float32), kflat,
                             np.asarray(table, np.int64), bias2, np.ascontiguousarray(feeds["coef"], np.float32),
                             g.b, g.v, g.n)
         return x.reshape(g.b, g.n, cfg.horizon, 2).transpose(0, 1, 3, 2)

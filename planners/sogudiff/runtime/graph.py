@@ -1,4 +1,5 @@
-"""The guided DDIM sampler as one torch module, the names of its inputs and what every backend's runner is.
+"""The guided sampler (DDIM or DPM-Solver++ 2M) as one torch module, the names of its inputs and what every
+backend's runner is.
 
 A runner is built for one (batch size, variant set) and called with the prepared numpy feeds (the keys of
 :data:`INPUTS`); it returns the normalised samples ``[B, N, 2, 32]``.  Every backend imports this module and
@@ -13,6 +14,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from planners.sogudiff.model.diffusion import SamplerSchedule
 from planners.sogudiff.model.guidance import VARIANTS
 from planners.sogudiff.model.network import SoGuDiffModel
 
@@ -28,15 +30,17 @@ class Runner(Protocol):
 
 
 class SamplerGraph(nn.Module):
-    """The complete guided DDIM sampler for fixed (B, N, variants, steps) as one module.
+    """The complete guided sampler for fixed (B, N, variants, schedule) as one module.
 
-    ``forward(start, goal, obstacles, obstacle_mask, map, has_map, style, coef, noise)`` with
-    normalised conditioning ``[B, ...]``, ``style [B, 4]``, ``coef [B, V]`` (guidance coefficients of
-    the chosen variants) and ``noise [B*N, 2, 32]``; returns the normalised samples ``[B, N, 2, 32]``.
+    ``schedule``: the per-step coefficients (:class:`~planners.sogudiff.model.diffusion.SamplerSchedule`;
+    DDIM when its ``c_d`` is zero).
+    ``forward(start, goal, obstacles, obstacle_mask, map, has_map, style, coef, noise)`` with normalised
+    conditioning ``[B, ...]``, ``style [B, 4]``, ``coef [B, V]`` (guidance coefficients of the chosen
+    variants) and ``noise [B*N, 2, 32]``; returns the normalised samples ``[B, N, 2, 32]``.
     """
 
     def __init__(self, model: SoGuDiffModel, variant_ids: Sequence[int], mode: str, batch: int,
-                 num_samples: int, timesteps: np.ndarray, c_x: np.ndarray, c_eps: np.ndarray):
+                 num_samples: int, schedule: SamplerSchedule):
         super().__init__()
         self.model = model
         variants = [VARIANTS[mode][i] for i in variant_ids]
@@ -46,11 +50,16 @@ class SamplerGraph(nn.Module):
         self.register_buffer("scene_keep", scene_keep.repeat(self.b), persistent=False)
         self.register_buffer("style_keep", style_keep.repeat(self.b, 1), persistent=False)
         self.register_buffer("index", torch.arange(self.b).repeat_interleave(self.v), persistent=False)
-        self.c_x = [float(c) for c in c_x]
-        self.c_eps = [float(c) for c in c_eps]
+        self.schedule = schedule
+        self.c_x = [float(c) for c in schedule.c_x]
+        self.c_eps = [float(c) for c in schedule.c_eps]
+        self.c_d = [float(c) for c in schedule.c_d]
+        self.alpha = [float(c) for c in schedule.alpha]
+        self.sigma = [float(c) for c in schedule.sigma]
         device = next(model.parameters()).device
         with torch.no_grad():
-            self.time_terms = [model.unet.time_cache(torch.tensor([int(t)], device=device)) for t in timesteps]
+            self.time_terms = [model.unet.time_cache(torch.tensor([int(t)], device=device))
+                               for t in schedule.timesteps]
 
     def forward(self, start, goal, obstacles, obstacle_mask, map, has_map, style, coef, noise):
         b, v, n = self.b, self.v, self.n
@@ -58,12 +67,24 @@ class SamplerGraph(nn.Module):
                 "map": map, "has_map": has_map}
         kv, bias = self.model.context_cache(cond, style[self.index], self.scene_keep, self.style_keep, self.index)
         coef = coef.reshape(b, v, 1, 1, 1)
-        x = noise
-        for terms, c_x, c_eps in zip(self.time_terms, self.c_x, self.c_eps):
+        x, d_prev = noise, None
+        for k, terms in enumerate(self.time_terms):
             eps = self.model.unet(x, terms, kv, bias, variants=v, group=n)
             eps_hat = (eps.reshape(b, v, n, 2, -1) * coef).sum(1).reshape(b * n, 2, -1)
-            x = c_x * x + c_eps * eps_hat
+            x, d_prev = solver_update(x, eps_hat, d_prev, k, self)
         return x.reshape(b, n, 2, -1)
+
+
+def solver_update(x, eps_hat, d_prev, k: int, graph: "SamplerGraph"):
+    """One sampler step ``k`` (:mod:`planners.sogudiff.model.diffusion`): ``(x_{k+1}, d_k)``; ``d_k``, the data
+    prediction, is only formed for a multistep schedule (None for DDIM)."""
+    x_next = graph.c_x[k] * x + graph.c_eps[k] * eps_hat
+    if not graph.schedule.multistep:
+        return x_next, None
+    d = (x - graph.sigma[k] * eps_hat) / graph.alpha[k]
+    if graph.c_d[k] != 0.0:
+        x_next = x_next + graph.c_d[k] * (d - d_prev)
+    return x_next, d
 
 
 @contextmanager

@@ -14,7 +14,7 @@ import numpy as np
 import torch
 
 from planners.sogudiff.conditioning import validate_cond
-from planners.sogudiff.model.diffusion import ddim_coefficients
+from planners.sogudiff.model.diffusion import SOLVERS, SPACINGS, sampler_schedule
 from planners.sogudiff.model.guidance import check_mode, guidance_coefficients, used_variants, validate_styles
 from planners.sogudiff.model.checkpoint import SoGuDiffCheckpoint, load_checkpoint
 from planners.sogudiff.runtime.fused import FusedRunner, FusedUNet
@@ -56,13 +56,24 @@ class GuidedSampler:
     ``threads``: intra-op threads of the torch / onnx backends (the fused one is single-threaded).
     ``backend``: ``fused`` (numba, default), ``torch`` (eager), ``onnx`` (onnxruntime) or ``bf16``
     (compiled bfloat16 for batches >= 4, ``fused`` below); ``device`` applies to the torch backend only.
+    ``solver`` / ``timestep_spacing``: ``ddim`` / ``leading`` (the paper's sampler, default) or the faster
+    ``dpmpp_2m`` (DPM-Solver++ 2M, not on ``bf16``) and the ``matched`` spacing
+    (:func:`~planners.sogudiff.model.diffusion.sampler_schedule`); ``ddim_steps`` is the number of steps of either.
     """
 
     def __init__(self, checkpoint: Union[str, "object", SoGuDiffCheckpoint], num_samples: int = 5,
                  ddim_steps: int = 20, mode: str = "per_axis", style_weight=5.0, scene_weight: float = 1.0,
-                 normalize_weights: bool = True, threads: int = 2, backend: str = "fused", device: str = "cpu"):
+                 normalize_weights: bool = True, threads: int = 2, backend: str = "fused", device: str = "cpu",
+                 solver: str = "ddim", timestep_spacing: str = "leading"):
         if backend not in BACKENDS:
             raise ValueError(f"backend = {backend!r}; allowed: {list(BACKENDS)}")
+        if solver not in SOLVERS:
+            raise ValueError(f"solver = {solver!r}; allowed: {list(SOLVERS)}")
+        if timestep_spacing not in SPACINGS:
+            raise ValueError(f"timestep_spacing = {timestep_spacing!r}; allowed: {list(SPACINGS)}")
+        if backend == "bf16" and solver != "ddim":
+            raise ValueError(f"solver = {solver!r} with backend='bf16'; the bf16 backend runs solver='ddim' only "
+                             f"(use backend fused, torch or onnx)")
         if int(num_samples) < 1:
             raise ValueError(f"num_samples = {num_samples!r}; allowed: an integer >= 1")
         if int(threads) < 1:
@@ -73,8 +84,9 @@ class GuidedSampler:
         check_mode(mode, self.checkpoint.cfg_mode, source=f"checkpoint {self.checkpoint.path or '(in memory)'}")
         self.mode, self.backend, self.device = mode, backend, torch.device(device)
         self.num_samples, self.threads = int(num_samples), int(threads)
-        self.ddim_steps = int(ddim_steps)
-        self.timesteps, self.c_x, self.c_eps = ddim_coefficients(self.checkpoint.alphas_cumprod, self.ddim_steps)
+        self.ddim_steps, self.solver, self.timestep_spacing = int(ddim_steps), solver, timestep_spacing
+        self.schedule = sampler_schedule(self.checkpoint.alphas_cumprod, self.ddim_steps, solver, timestep_spacing)
+        self.timesteps, self.c_x, self.c_eps = self.schedule.timesteps, self.schedule.c_x, self.schedule.c_eps
         # validate the guidance settings once (raises on bad values)
         guidance_coefficients(mode, np.zeros((1, 4)), scene_weight, style_weight, normalize_weights)
         self.style_weight, self.scene_weight = style_weight, float(scene_weight)
@@ -134,8 +146,7 @@ class GuidedSampler:
         with self._lock:
             runner = self._runners.get(key)
             if runner is None:
-                graph = SamplerGraph(self.model, variant_ids, self.mode, batch, self.num_samples, self.timesteps,
-                                     self.c_x, self.c_eps)
+                graph = SamplerGraph(self.model, variant_ids, self.mode, batch, self.num_samples, self.schedule)
                 runner = RUNNERS[backend](graph, self, feeds)
                 self._runners[key] = runner
         return runner
