@@ -10,24 +10,25 @@ import numpy as np
 from bench.perf.common import print_table
 
 
-def bench_sogudiff(num_scenes: int = 8, steps: int = 20) -> None:
-    """One SoGuDiff planning step (N=5, 20 DDIM steps, 6 variants, selection, projection), per stage."""
-    from planners.base import SceneInfo
+def fast_settings() -> dict:
+    """The sampler settings of ``conf/planner/sogudiff_fast.yaml`` (solver, timestep_spacing, ddim_steps)."""
+    from importlib.resources import files
+
+    import yaml
+
+    d = yaml.safe_load((files("conf") / "planner" / "sogudiff_fast.yaml").read_text())
+    return {k: d[k] for k in ("solver", "timestep_spacing", "ddim_steps")}
+
+
+def _single_step_rows(planner, label: str, num_scenes: int, steps: int) -> tuple[float, list]:
+    """Median act() latency over ``steps`` steps of ``num_scenes`` episodes, and one row per stage."""
     from envs.scenarios import get_scene
     from envs.simulator import CrowdSim, SimConfig
-    from planners.sogudiff.planner import SoGuDiffPlanner
+    from planners.base import SceneInfo
 
-    planner = SoGuDiffPlanner()
     cfg = SimConfig()
-    scenes = [get_scene("random_crowd", i) for i in range(num_scenes)]
-
-    def observations(k):
-        sims = [CrowdSim(sc, cfg) for sc in scenes[:k]]
-        return sims, [s.observation() for s in sims]
-
-    # single episode: act() per step
     stages, totals = {"sample_ms": [], "select_ms": [], "project_ms": []}, []
-    for sc in scenes:
+    for sc in [get_scene("random_crowd", i) for i in range(num_scenes)]:
         sim = CrowdSim(sc, cfg)
         planner.reset(SceneInfo.from_scene(sc, cfg, 0, sc.index))
         for _ in range(steps):
@@ -41,45 +42,71 @@ def bench_sogudiff(num_scenes: int = 8, steps: int = 20) -> None:
                 stages[k].append(info.get(k, float("nan")))
             sim.step(v, w)
     single = 1e3 * statistics.median(totals[5:])
-    rows = [["act (one episode)", single, 1e3 * float(np.quantile(totals[5:], 0.9))]]
-    rows += [[k.replace("_ms", ""), statistics.median(v[5:]), float(np.quantile(v[5:], 0.9))]
+    rows = [[f"{label}: act (one episode)", single, 1e3 * float(np.quantile(totals[5:], 0.9))]]
+    rows += [[f"{label}: {k.replace('_ms', '')}", statistics.median(v[5:]), float(np.quantile(v[5:], 0.9))]
              for k, v in stages.items()]
-    # lockstep: act_batch over B episodes, with the default runtime and (where a C++ compiler exists) the
-    # batched bfloat16 one (planner.backend=bf16; its first call per batch size compiles, excluded here)
-    backends = ["fused"]
+    return single, rows
+
+
+def _batch_row(planner, label: str, batch: int, single: float) -> list:
+    """Median act_batch latency per episode-step over ``batch`` lockstep episodes (first call excluded)."""
+    from envs.scenarios import get_scene
+    from envs.simulator import CrowdSim, SimConfig
+    from planners.base import SceneInfo
+
+    cfg = SimConfig()
+    scenes = [get_scene("random_crowd", i) for i in range(batch)]
+    sims = [CrowdSim(sc, cfg) for sc in scenes]
+    planner.reset_batch([SceneInfo.from_scene(sc, cfg, 0, i) for i, sc in enumerate(scenes)])
+    per, parts = [], {k: [] for k in ("sample_ms", "select_ms", "project_ms")}
+    for j in range(11):
+        obs = [s.observation() for s in sims]
+        t0 = time.perf_counter()
+        acts = planner.act_batch(obs, list(range(batch)))
+        if j > 0:  # the first call compiles (bf16) or warms up
+            per.append((time.perf_counter() - t0) / batch)
+            for k in parts:
+                parts[k].append(float(np.mean([planner.step_info_for(i).get(k, float("nan")) for i in range(batch)])))
+        for s, (v, w) in zip(sims, acts):
+            if not s.done:
+                s.step(v, w)
+    med = 1e3 * statistics.median(per)
+    split = ", ".join(f"{k.replace('_ms', '')} {statistics.median(v):.1f}" for k, v in parts.items())
+    return [f"{label}: act_batch, per episode-step (B={batch})", med, f"ratio to its act {med / single:.2f} ({split})"]
+
+
+def bench_sogudiff(num_scenes: int = 8, steps: int = 20) -> None:
+    """One SoGuDiff planning step (N=5, 6 variants, selection, projection), per stage, and act_batch per
+    episode-step, for the paper's sampler (20 DDIM steps) and the fast one (``planner=sogudiff_fast``) side
+    by side in one process; the batched bfloat16 runtime where the CPU has native bfloat16."""
+    from bench.provenance import cpu_description
+    from planners.sogudiff.planner import SoGuDiffPlanner
+
+    fast = fast_settings()
+    fast_label = f"fast ({fast['solver']}, {fast['timestep_spacing']}, {fast['ddim_steps']} steps)"
+    samplers = [("paper (ddim, leading, 20 steps)", SoGuDiffPlanner(threads=1)),
+                (fast_label, SoGuDiffPlanner(threads=1, **fast))]
+    rows, singles = [], {}
+    for label, planner in samplers:
+        singles[label], stage_rows = _single_step_rows(planner, label, num_scenes, steps)
+        rows += stage_rows
+    rows.append(["fast / paper, act", singles[fast_label] / singles[samplers[0][0]], ""])
+    for label, planner in samplers:
+        for batch in (8, 32):
+            rows.append(_batch_row(planner, label, batch, singles[label]))
     try:
         from planners.sogudiff.runtime.bf16 import check_compiler, cpu_has_fast_bf16
 
         check_compiler()
-        backends.append("bf16")
+        if not cpu_has_fast_bf16():
+            raise RuntimeError("no AMX / AVX512-BF16 on this CPU, where bfloat16 is emulated and slower")
+        bp = SoGuDiffPlanner(backend="bf16", threads=2)
+        for batch in (8, 32):
+            rows.append(_batch_row(bp, "paper, bf16 backend, 2 threads", batch, singles[samplers[0][0]]))
     except RuntimeError as exc:
         print(f"(bf16 rows skipped: {exc})")
-    for backend in backends:
-        bp = planner if backend == "fused" else SoGuDiffPlanner(backend="bf16", threads=2)
-        for B in (8, 32):
-            batch_scenes = [get_scene("random_crowd", i) for i in range(B)]
-            sims = [CrowdSim(sc, cfg) for sc in batch_scenes]
-            bp.reset_batch([SceneInfo.from_scene(sc, cfg, 0, i) for i, sc in enumerate(batch_scenes)])
-            per, parts = [], {k: [] for k in stages}
-            for j in range(11):
-                obs = [s.observation() for s in sims]
-                t0 = time.perf_counter()
-                acts = bp.act_batch(obs, list(range(B)))
-                if j > 0:  # the first call compiles (bf16) or warms up
-                    per.append((time.perf_counter() - t0) / B)
-                    for k in parts:
-                        parts[k].append(float(np.mean([bp.step_info_for(i).get(k, float("nan")) for i in range(B)])))
-                for s, (v, w) in zip(sims, acts):
-                    if not s.done:
-                        s.step(v, w)
-            med = 1e3 * statistics.median(per)
-            split = ", ".join(f"{k.replace('_ms', '')} {statistics.median(v):.1f}" for k, v in parts.items())
-            note = f"ratio to single {med / single:.2f} ({split})"
-            if backend == "bf16":
-                note += f"; threads 2, native bf16 {'yes' if cpu_has_fast_bf16() else 'NO'}"
-            rows.append([f"act_batch {backend}, per episode-step (B={B})", med, note])
-    print_table("SoGuDiff planning step (ms; N=5, 20 DDIM steps, per-axis CFG, selector, projection)",
-                ["stage", "median ms", "p90 ms / note"], rows)
+    print_table(f"SoGuDiff planning step (ms; N=5, per-axis CFG, selector, projection; one thread) on "
+                f"{cpu_description()}", ["stage", "median ms", "p90 ms / note"], rows)
 
 
 def bench_escape(calls: int = 40, headings: int = 8, seed: int = 0) -> None:

@@ -1,5 +1,5 @@
-"""The ``fused`` backend (CPU, numba): the encoder and K/V in torch, then the whole guided DDIM loop in one
-compiled call."""
+"""The ``fused`` backend (CPU, numba): the encoder and K/V in traced torch, then the whole guided sampling
+loop (DDIM or DPM-Solver++ 2M) in one compiled call."""
 
 from __future__ import annotations
 
@@ -444,26 +444,55 @@ def fused_kernels():
     return _k_sample
 
 
-def scene_context(graph: SamplerGraph, feeds: dict):
+class SceneContext(torch.nn.Module):
+    """The cross-attention K/V and key bias of ONE scene's conditioning variants (``graph.v`` of them), as
+    a module of tensors only, so that it can be traced: ``forward(start, goal, obstacles, obstacle_mask,
+    map, has_map, style)`` with the scene's rows (``style [V, 4]``) returns ``[k_1, v_1, ..., k_A, v_A,
+    bias]``.  Tracing records the same operators eager mode runs (so the same numbers, bit for bit) and
+    drops the Python cost of ~150 small module calls, which at batch size 1 is most of the encoder's time."""
+
+    def __init__(self, graph: SamplerGraph):
+        super().__init__()
+        self.model = graph.model
+        self.register_buffer("scene_keep", graph.scene_keep[:graph.v].clone(), persistent=False)
+        self.register_buffer("style_keep", graph.style_keep[:graph.v].clone(), persistent=False)
+        self.register_buffer("index", torch.zeros(graph.v, dtype=graph.index.dtype), persistent=False)
+
+    def forward(self, start, goal, obstacles, obstacle_mask, map, has_map, style):
+        cond = {"start": start, "goal": goal, "obstacles": obstacles, "obstacle_mask": obstacle_mask, "map": map,
+                "has_map": has_map}
+        kv, bias = self.model.context_cache(cond, style, self.scene_keep, self.style_keep, self.index)
+        return [t for pair in kv for t in pair] + [bias]
+
+
+def trace_scene_context(graph: SamplerGraph, feeds: dict):
+    """:class:`SceneContext` traced on the first scene of ``feeds`` (shapes are those of every scene)."""
+    import warnings
+
+    module = SceneContext(graph).eval()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the tracer's notes on constants it records
+        return torch.jit.trace(module, _scene_args(graph, feeds, 0), check_trace=False)
+
+
+def _scene_args(graph: SamplerGraph, feeds: dict, b: int) -> tuple:
+    t = {k: torch.from_numpy(feeds[k]) for k in INPUTS}
+    return tuple(t[k][b:b + 1] for k in INPUTS[:6]) + (t["style"][b:b + 1].expand(graph.v, -1),)
+
+
+def scene_context(graph: SamplerGraph, feeds: dict, encode=None):
     """The cross-attention K/V and key bias of every scene of a batch, each scene encoded on its own.
 
     One encoder call per scene costs a little batching, but a scene's context is then bit for bit the
     same in any batch (a batched matrix product may round the same row differently at another batch
-    size), so an episode's samples do not depend on its batch-mates.
+    size), so an episode's samples do not depend on its batch-mates.  ``encode``: a traced
+    :class:`SceneContext` (default: the module in eager mode).
     """
-    v = graph.v
-    t = {k: torch.from_numpy(feeds[k]) for k in INPUTS}
-    style = t["style"][graph.index]
-    zero = torch.zeros(v, dtype=graph.index.dtype)
-    kvs, biases = [], []
-    for b in range(graph.b):
-        rows = slice(b * v, (b + 1) * v)
-        cond = {k: t[k][b:b + 1] for k in INPUTS[:6]}
-        kv, bias = graph.model.context_cache(cond, style[rows], graph.scene_keep[rows], graph.style_keep[rows], zero)
-        kvs.append(kv)
-        biases.append(bias)
-    kv = [(torch.cat([s[i][0] for s in kvs]), torch.cat([s[i][1] for s in kvs])) for i in range(len(kvs[0]))]
-    return kv, torch.cat(biases)
+    encode = encode or SceneContext(graph)
+    outs = [encode(*_scene_args(graph, feeds, b)) for b in range(graph.b)]
+    kv = [(torch.cat([o[2 * i] for o in outs]), torch.cat([o[2 * i + 1] for o in outs]))
+          for i in range((len(outs[0]) - 1) // 2)]
+    return kv, torch.cat([o[-1] for o in outs])
 
 
 class FusedRunner:
@@ -472,13 +501,16 @@ class FusedRunner:
     def __init__(self, graph: SamplerGraph, packed: FusedUNet, time_terms: np.ndarray, threads: int):
         self.graph, self.packed, self.time_terms, self.threads = graph, packed, time_terms, threads
         self.kernel = fused_kernels()
+        self.encode = None  # traced on the first call
 
     def __call__(self, feeds: dict) -> np.ndarray:
         g, p = self.graph, self.packed
         # one thread: at these sizes a second OpenMP thread only adds synchronisation, and on a busy
         # 2-core machine it made the encoder ~100x slower (spin-waiting on a descheduled thread)
         with torch_threads(1), torch.inference_mode():
-            kv, bias = scene_context(g, feeds)
+            if self.encode is None:
+                self.encode = trace_scene_context(g, feeds)
+            kv, bias = scene_context(g, feeds, self.encode)
         parts, table, off = [], [], 0
         for k, v in kv:
             kk, vv = k.numpy().ravel(), v.numpy().ravel()
