@@ -54,8 +54,9 @@ class Run:
 @dataclass
 class Artefact:
     """One folder of the canonical set: its runs, the artefacts whose rows its figures pool (``pool_with``,
-    Fig. 4 with Table I), the README table built from it (``readme_table``: label, name, paper row) and the
-    tables its section of ``docs/results.md`` shows (``tables``)."""
+    Fig. 4 with Table I), the README table built from it (``readme_table``: label, name, paper row), the
+    tables its section of ``docs/results.md`` shows (``tables``) and the row its results page compares every
+    other row with (``page_reference``, a planner label; default: the page's first row)."""
 
     name: str
     title: str
@@ -63,6 +64,7 @@ class Artefact:
     pool_with: list[str] = field(default_factory=list)
     readme_table: list[dict] = field(default_factory=list)
     tables: list[str] = field(default_factory=lambda: ["comparison"])
+    page_reference: Optional[str] = None
 
 
 @dataclass
@@ -104,7 +106,9 @@ def load_plan(path: Optional[Path] = None) -> list[Artefact]:
         tables = list(spec.get("tables", ["comparison"]) or [])
         if any(t not in ARTEFACT_TABLES for t in tables):
             raise ValueError(f"{path}: {name}.tables = {tables}: each must be one of {ARTEFACT_TABLES}")
-        out.append(Artefact(str(name), str(spec.get("title", name)), runs, pool, table, tables))
+        reference = spec.get("page_reference")
+        out.append(Artefact(str(name), str(spec.get("title", name)), runs, pool, table, tables,
+                            None if reference is None else str(reference)))
     return out
 
 
@@ -409,7 +413,7 @@ def write_artefact_report(artefact: Artefact, root: Path) -> None:
     folder = root / artefact.name
     if not any(folder.rglob("episodes.parquet")):
         return
-    write_report(folder, max_episodes=RELEASE_PAGE_EPISODES)
+    write_report(folder, max_episodes=RELEASE_PAGE_EPISODES, replay_logs=True, reference=artefact.page_reference)
     if artefact.pool_with:
         from bench.release_docs import pooled_pareto
 

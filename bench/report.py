@@ -557,7 +557,7 @@ def _trajectory_scenes(df: pd.DataFrame, per_suite: int = 5) -> list[tuple[str, 
 # --- the whole report ------------------------------------------------------------------------
 def write_report(root, out_dir=None, n_boot: int = 10000, seed: int = 0, page: bool = True,
                  reference: Optional[str] = None, max_episodes: int = 24,
-                 scenes: Sequence[tuple[str, int]] = ()) -> dict[str, Path]:
+                 scenes: Sequence[tuple[str, int]] = (), replay_logs: bool = False) -> dict[str, Path]:
     """Every table (Markdown, LaTeX, CSV) and figure for the results under ``root``.
 
     Writes into ``out_dir`` (default ``<root>/report``): ``tables/{comparison,style,
@@ -566,7 +566,9 @@ def write_report(root, out_dir=None, n_boot: int = 10000, seed: int = 0, page: b
     logs, ``report.md`` linking them all and, with ``page``, the results page
     ``index.html`` (:func:`bench.report_page.write_page`: ``reference`` row of the
     paired comparisons, at most ``max_episodes`` episodes per row, side-by-side
-    ``scenes``).  Returns name -> path.
+    ``scenes``).  With ``replay_logs``, the page's episodes that have no stored log are replayed first
+    (:mod:`bench.replay_logs`: a log is kept only where the replay reproduces the stored row).
+    Returns name -> path.
     """
     df = load_results(root)
     out = Path(out_dir) if out_dir is not None else Path(root) / "report"
@@ -607,12 +609,31 @@ def write_report(root, out_dir=None, n_boot: int = 10000, seed: int = 0, page: b
         sections.append(faults)
     (out / "report.md").write_text(head + "\n" + "\n".join(sections))
     paths["report_md"] = out / "report.md"
+    if page and replay_logs:
+        replay_shown(df, max_episodes, seed)
     if page:
         from bench.report_page import write_page
 
         paths["page_html"], _ = write_page(df, tables, paths, out, root, reference=reference,
                                            max_episodes=max_episodes, n_boot=n_boot, seed=seed, scenes=scenes)
     return paths
+
+
+def replay_shown(df: pd.DataFrame, max_episodes: int, seed: int = 0) -> dict:
+    """Replay the episodes the page shows (:func:`bench.report_page.choose_episodes` per label) that have no
+    log; prints one line per label with episodes that did not replay.  Returns what
+    :func:`bench.replay_logs.replay_rows` returns."""
+    from bench.replay_logs import replay_rows
+    from bench.report_page import choose_episodes
+
+    shown = [choose_episodes(g, max_episodes, seed) for _, g in df.groupby(df["planner_label"].astype(str))]
+    shown = pd.concat(shown) if shown else df.iloc[:0]
+    missing = shown[[not episode_log_path(r).is_file() for r in shown.to_dict("records")]]
+    result = replay_rows(missing) if len(missing) else {}
+    bad = {k: why for k, why in result.items() if why}
+    print(f"replayed {len(result)} episode(s) without a log; {len(bad)} did not reproduce their row"
+          + "".join(f"\n  {job} #{index}: {why}" for (job, index), why in sorted(bad.items())))
+    return result
 
 
 def fault_summary(df: pd.DataFrame) -> str:
@@ -662,6 +683,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     parser.add_argument("--scene", action="append", default=[], metavar="SUITE:INDEX",
                         help="page: a scene whose side-by-side figure is shown (repeatable)")
     parser.add_argument("--no-page", action="store_true", help="do not write index.html")
+    parser.add_argument("--replay-logs", action="store_true",
+                        help="page: replay the shown episodes that have no stored log (bench.replay_logs)")
     args = parser.parse_args(argv)
     try:
         if args.compare:
@@ -673,7 +696,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
             return 0
         scenes = [_scene_arg(s) for s in args.scene]
         paths = write_report(args.results_dir, args.out, n_boot=args.n_boot, seed=args.seed, page=not args.no_page,
-                             reference=args.reference, max_episodes=args.max_episodes, scenes=scenes)
+                             reference=args.reference, max_episodes=args.max_episodes, scenes=scenes,
+                             replay_logs=args.replay_logs)
     except ValueError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2

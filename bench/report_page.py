@@ -524,7 +524,7 @@ def write_page(df: pd.DataFrame, tables: dict, figures: dict, out, root, referen
 
 
 # --- looking at it -----------------------------------------------------------------------------
-BROWSERS = ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable")
+BROWSERS = ("chromium", "chromium-browser", "chromium-headless-shell", "google-chrome", "google-chrome-stable")
 
 
 def find_browser() -> Optional[str]:

@@ -3,12 +3,15 @@
 # Each artefact is one or more multiruns of `python -m bench.evaluate -m <overrides>`; a run with `dir:`
 # writes into that sub-folder of the artefact. Artefacts run in the order listed: the cheap headline first.
 # A later issue adds its rows by adding a run (or a planner to a preset): the stored rows are kept, only the
-# new jobs run. `tables:` names the bench.report tables docs/results.md shows for it (default: comparison).
+# new jobs run. `tables:` names the bench.report tables docs/results.md shows for it (default: comparison);
+# `page_reference:` the planner label its results page compares every row with (default: the first row).
+# A page's episodes without a stored log are replayed for it (bench.replay_logs).
 artefacts:
   table1:
     title: "Table I: every planner on the 500 random_crowd scenes"
     runs:
       - overrides: [experiment=table1]
+    page_reference: sogudiff (neutral)
     # The README's Table I: one line per planner label of the stored rows, beside the paper's numbers
     readme_table:
       - {label: sogudiff (neutral), name: "**SoGuDiff** (neutral, shipped default checkpoint)", paper: "99/1/0, 10.22, 9.59, 3.50, 6.73"}

@@ -124,7 +124,8 @@ def run(checkpoint=None, n_scenes: int = 100, num_samples: int = 5, ddim_steps: 
             "latency_p90_ms": 1e3 * float(np.quantile(times, 0.9)), "checkpoint": path}
 
 
-def _mean(rows, key):
+def mean_measure(rows, key):
+    """The mean of measure ``key`` over the scenes that have it (NaN when none has)."""
     vals = [r[key] for r in rows if key in r]
     return float(np.mean(vals)) if vals else float("nan")
 
@@ -134,8 +135,8 @@ def table(result: dict) -> str:
     lines = ["| style | clearance (m) | pass side | progress on yield scenes (m) | group gap (m) |",
              "|---|---|---|---|---|"]
     for name, rows in ps.items():
-        lines.append(f"| {name} | {_mean(rows, 'clearance'):.3f} | {_mean(rows, 'pass_side'):+.3f} | "
-                     f"{_mean(rows, 'progress'):.3f} | {_mean(rows, 'group_gap'):.3f} |")
+        lines.append(f"| {name} | {mean_measure(rows, 'clearance'):.3f} | {mean_measure(rows, 'pass_side'):+.3f} | "
+                     f"{mean_measure(rows, 'progress'):.3f} | {mean_measure(rows, 'group_gap'):.3f} |")
     plus, minus = ps["pass+1"], ps["pass-1"]
     flips = [(p["pass_side"] > 0) and (m["pass_side"] < 0) for p, m in zip(plus, minus)
              if "pass_side" in p and "pass_side" in m]

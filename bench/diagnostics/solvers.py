@@ -26,7 +26,7 @@ import time
 
 import numpy as np
 
-from bench.diagnostics.openloop import STYLES, _mean, conditioning, scene_measures
+from bench.diagnostics.openloop import STYLES, conditioning, mean_measure, scene_measures
 from bench.provenance import cpu_description
 
 REFERENCE = "ddim:leading:20"
@@ -75,7 +75,7 @@ def run(checkpoint=None, configs=DEFAULT_CONFIGS, n_scenes: int = 100, num_sampl
                          for b, sc in enumerate(scenes)]
             for s_name, key in MEASURES:
                 if s_name == style_name:
-                    row["measures"][(s_name, key)] = _mean(per_scene, key)
+                    row["measures"][(s_name, key)] = mean_measure(per_scene, key)
         diffs, finals = np.concatenate(diffs), np.concatenate(finals)
         row.update(mean_m=float(diffs.mean()), p95_m=float(np.quantile(diffs, 0.95)), final_m=float(finals.mean()))
         one = {k: v[:1] for k, v in cond.items()}

@@ -9,6 +9,7 @@ per scene.  One call runs, for ``B`` scenes::
         eps_v = eps_theta(x, k, variant v)   all V variants in one batched pass
         eps_hat = sum_v coef_v eps_v           (eq. (2), guidance.guidance_coefficients)
         x = c_x[k] x + c_eps[k] eps_hat        (DDIM, eta = 0)
+          [+ c_d[k] (d_k - d_{k-1})]           (solver = dpmpp_2m: DPM-Solver++ 2M, fewer steps)
 
 Everything that depends only on the diffusion step (time MLP, per-block modulation, DDIM
 coefficients) is computed once per sampler, everything that depends only on the conditioning
@@ -22,7 +23,8 @@ names, the runner interface), one module per backend (each imports only ``graph`
 backend) and :mod:`~planners.sogudiff.runtime.sampler` (:class:`GuidedSampler` and the backend
 registry).  Backends (all checked against each other in the tests):
 
-* ``fused`` (default, CPU): the encoder and K/V in torch, then ONE numba call runs the whole DDIM
+* ``fused`` (default, CPU): the encoder and K/V in torch (traced once per runner, which drops the Python
+  cost of its small modules at batch size 1), then ONE numba call runs the whole sampling
   loop with the CFG combination (:mod:`planners.sogudiff.runtime.fused`: im2col-free convolutions as
   one matrix product per layer, fused LayerNorm + FiLM + SiLU, a vectorised float32 exp, no per-operator
   dispatch).  Lean
