@@ -610,7 +610,7 @@ def write_report(root, out_dir=None, n_boot: int = 10000, seed: int = 0, page: b
     (out / "report.md").write_text(head + "\n" + "\n".join(sections))
     paths["report_md"] = out / "report.md"
     if page and replay_logs:
-        replay_shown(df, max_episodes, seed)
+        replay_shown(df, max_episodes, seed, scenes)
     if page:
         from bench.report_page import write_page
 
@@ -619,16 +619,23 @@ def write_report(root, out_dir=None, n_boot: int = 10000, seed: int = 0, page: b
     return paths
 
 
-def replay_shown(df: pd.DataFrame, max_episodes: int, seed: int = 0) -> dict:
-    """Replay the episodes the page shows (:func:`bench.report_page.choose_episodes` per label) that have no
-    log; prints one line per label with episodes that did not replay.  Returns what
-    :func:`bench.replay_logs.replay_rows` returns."""
+def replay_shown(df: pd.DataFrame, max_episodes: int, seed: int = 0,
+                 scenes: Sequence[tuple[str, int]] = ()) -> dict:
+    """Replay what the page draws and has no log for: the episodes it shows
+    (:func:`bench.report_page.choose_episodes` per label) and, for the side-by-side figure of each of their
+    scenes and of ``scenes``, every label's first episode (lowest seed) on that scene.  Prints how many
+    replayed and which did not reproduce their row.  Returns what :func:`bench.replay_logs.replay_rows`
+    returns."""
     from bench.replay_logs import replay_rows
     from bench.report_page import choose_episodes
 
     shown = [choose_episodes(g, max_episodes, seed) for _, g in df.groupby(df["planner_label"].astype(str))]
     shown = pd.concat(shown) if shown else df.iloc[:0]
-    missing = shown[[not episode_log_path(r).is_file() for r in shown.to_dict("records")]]
+    keys = set(zip(shown["suite"].astype(str), shown["index"].astype(int))) | {(str(a), int(b)) for a, b in scenes}
+    on_scenes = df[[k in keys for k in zip(df["suite"].astype(str), df["index"].astype(int))]]
+    first = on_scenes.sort_values("seed", kind="stable").groupby(["planner_label", "suite", "index"]).head(1)
+    wanted = pd.concat([shown, first]).drop_duplicates(["source_dir", "suite", "index", "seed"])
+    missing = wanted[[not episode_log_path(r).is_file() for r in wanted.to_dict("records")]]
     result = replay_rows(missing) if len(missing) else {}
     bad = {k: why for k, why in result.items() if why}
     print(f"replayed {len(result)} episode(s) without a log; {len(bad)} did not reproduce their row"
