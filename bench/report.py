@@ -454,29 +454,6 @@ def episode_log_path(row) -> Path:
     return Path(str(base)) / "logs" / f"{row['suite']}_{int(row['index'])}_{int(row['seed'])}.npz"
 
 
-def _draw_simple(ax, logs_by_label: dict):
-    """Overlay the robot paths of several episodes of one scene, one colour per label."""
-    first = next(iter(logs_by_label.values()))[0]
-    ped = np.asarray(first.ped_positions)
-    for j in range(ped.shape[1]):
-        ax.plot(ped[:, j, 0], ped[:, j, 1], color="0.6", lw=1.0, zorder=1)
-        ax.plot(ped[0, j, 0], ped[0, j, 1], "o", color="0.6", ms=4, zorder=1)
-    for k, (label, logs) in enumerate(logs_by_label.items()):
-        color = f"C{k % 10}"
-        for i, log in enumerate(logs):
-            xy = np.asarray(log.robot_states)[:, :2]
-            ax.plot(xy[:, 0], xy[:, 1], color=color, alpha=max(0.15, 1.0 / len(logs)) if len(logs) > 1 else 0.9,
-                    lw=1.2, label=label if i == 0 else None, zorder=2)
-    start = np.asarray(first.robot_states)[0, :2]
-    ax.plot(*start, "ks", ms=5, zorder=3)
-    ax.plot(*np.asarray(first.goal), "k*", ms=10, zorder=3)
-    ax.set_aspect("equal", adjustable="datalim")
-    ax.set_xlabel("x (m)")
-    ax.set_ylabel("y (m)")
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7, loc="best")
-
-
 def _scene_or_none(suite: str, index: int):
     """The suite's Scene (for its map), or None when the suite cannot rebuild it here (with a warning)."""
     try:
@@ -497,9 +474,8 @@ def trajectory_distribution_plot(df: pd.DataFrame, path, suite: str, index: int,
     of every matching row (all seeds); rows without a log are skipped.  Returns
     the written PNG and PDF, or [] when no log exists.  Drawing goes through
     ``envs.render.draw_trajectory_distribution(ax, logs, colors=, labels=, scene=)``
-    (one colour per ``by`` value; the scene rebuilt with
-    ``envs.scenarios.get_scene(suite, index)`` for its map, when possible) if that
-    module exists, else a simple overlay drawn here.
+    (one colour per ``by`` value; pedestrians drawn only while they are in the scene; the scene
+    rebuilt with ``envs.scenarios.get_scene(suite, index)`` for its map, when possible).
     """
     from envs.types import EpisodeLog
 
@@ -517,20 +493,14 @@ def trajectory_distribution_plot(df: pd.DataFrame, path, suite: str, index: int,
         return []
     fig = _new_figure((6.0, 5.0))
     ax = fig.add_subplot(1, 1, 1)
-    try:
-        from envs import render as _render
-        drawer = getattr(_render, "draw_trajectory_distribution", None)
-    except ImportError:
-        drawer = None
-    if drawer is not None:
-        logs, colors, names = [], [], []
-        for k, (label, group) in enumerate(logs_by_label.items()):
-            logs += group
-            colors += [f"C{k % 10}"] * len(group)
-            names += [label] * len(group)
-        drawer(ax, logs, colors=colors, labels=names, scene=_scene_or_none(suite, index))
-    else:
-        _draw_simple(ax, logs_by_label)
+    from envs.render import draw_trajectory_distribution
+
+    logs, colors, names = [], [], []
+    for k, (label, group) in enumerate(logs_by_label.items()):
+        logs += group
+        colors += [f"C{k % 10}"] * len(group)
+        names += [label] * len(group)
+    draw_trajectory_distribution(ax, logs, colors=colors, labels=names, scene=_scene_or_none(suite, index))
     category = str(rows["category"].iloc[0]) if "category" in rows and len(rows) else ""
     ax.set_title(f"{suite} #{index}" + (f" ({category})" if category else ""), fontsize=9)
     return _save(fig, path)

@@ -254,14 +254,6 @@ def test_style_markdown_counts_nonzero_scenes(results):
     assert r["n_nonzero_gsr"] == 5  # gsr = 0.2 on the 5 odd-indexed of 10 scenes, NaN elsewhere
 
 
-def test_trajectory_plot_without_the_shared_renderer(results, tmp_path, monkeypatch):
-    from envs import render
-
-    monkeypatch.setattr(render, "draw_trajectory_distribution", None)
-    traj = R.trajectory_distribution_plot(R.load_results(results), tmp_path / "t", "geometric", 0)
-    assert len(traj) == 2 and all(p.stat().st_size > 0 for p in traj)
-
-
 # --- validation of the results files (bench.store's schema) -----------------------------------
 def test_a_file_merged_with_foreign_rows_is_one_line_error(results, tmp_path, capsys):
     """Key columns plus a stray column, merged with a real row (what a lax resume used to write): refused with
