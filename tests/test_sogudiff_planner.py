@@ -236,3 +236,29 @@ def test_braking_reference_known_values():
     np.testing.assert_array_equal(braking_reference(0.0, cfg), 0.0)
     with pytest.raises(ValueError, match="v0"):
         braking_reference(float("nan"), cfg)
+
+
+def test_goal_neutral_radius_samples_neutral_near_the_goal_only():
+    """Within ``goal_neutral_radius`` of the goal a styled planner acts as the neutral one (same seed, same
+    observation); farther away, or with the radius 0 (the paper), the style applies."""
+    from planners.base import SceneInfo
+    from envs.simulator import CrowdSim, SimConfig
+
+    scene = get_scene("geometric_100", 50)
+    obs = CrowdSim(scene, SimConfig()).observation()
+    d = float(np.hypot(*(obs.goal - obs.position)))
+
+    def first_action(**kw):
+        p = SoGuDiffPlanner(num_samples=3, ddim_steps=5, **kw)
+        p.reset(SceneInfo.from_scene(scene, SimConfig(), 0, 0))
+        p.act(obs)
+        return p.last_candidates()
+
+    neutral = first_action()
+    styled = dict(style=(0.0, -1.0, 0.0, 0.0))
+    np.testing.assert_array_equal(first_action(goal_neutral_radius=d + 0.1, **styled), neutral)
+    assert not np.array_equal(first_action(goal_neutral_radius=d - 0.1, **styled), neutral)
+    assert not np.array_equal(first_action(**styled), neutral)
+    for bad in (-1.0, float("nan"), True):
+        with pytest.raises(ValueError, match="goal_neutral_radius"):
+            SoGuDiffPlanner(goal_neutral_radius=bad)

@@ -21,7 +21,9 @@ One control step (paper Sec. IV-B/IV-C), per episode:
    next and followed if accepted, so that the clearance constraints can steer the stop; with
    ``escape_headings = H`` (0 by default) a fan of H escape references is projected last and the
    plan that keeps farthest from the predicted obstacles is followed where it beats standing
-   (:mod:`planners.sogudiff.projection.escape`);
+   (:mod:`planners.sogudiff.projection.escape`); with ``goal_neutral_radius = R`` (0 by default, the
+   paper) an episode within R metres of its goal samples with the neutral style, so that a style's
+   bias in the ego frame cannot keep the robot turning on the spot beside its goal;
 5. the (v, omega) of the projected state at t = 0.25 s within the robot's limits.
 
 ``act_batch`` samples the candidates of all episodes in one model call (with ``backend = bf16``,
@@ -126,7 +128,7 @@ class SoGuDiffPlanner(Planner):
                  num_samples: int = 5, ddim_steps: int = 20, use_projection: bool = True, threads: int = 2,
                  backend: str = "fused", seed: int = 0, projection: Optional[dict] = None,
                  retry_candidates: int = 0, evasive_stop: bool = False, escape_headings: int = 0,
-                 solver: str = "ddim", timestep_spacing: str = "leading"):
+                 solver: str = "ddim", timestep_spacing: str = "leading", goal_neutral_radius: float = 0.0):
         from planners.sogudiff.projection.ocp import FeasibilityProjection, ProjectionConfig
         from planners.sogudiff.runtime.sampler import GuidedSampler
 
@@ -141,6 +143,11 @@ class SoGuDiffPlanner(Planner):
             raise ValueError(f"escape_headings = {escape_headings!r}; allowed: an integer >= 0 (0 = no escape "
                              f"fallback, the paper's controlled stop)")
         self.escape_headings = int(escape_headings)
+        if isinstance(goal_neutral_radius, bool) or not (math.isfinite(float(goal_neutral_radius))
+                                                         and float(goal_neutral_radius) >= 0):
+            raise ValueError(f"goal_neutral_radius = {goal_neutral_radius!r}; allowed: a finite distance >= 0 in "
+                             f"metres (0 = the paper: the style applies up to the goal)")
+        self.goal_neutral_radius = float(goal_neutral_radius)
         path = resolve_checkpoint(checkpoint)
         self.checkpoint = path
         self.fingerprint = file_fingerprint(path)
@@ -217,6 +224,9 @@ class SoGuDiffPlanner(Planner):
         t0 = time.perf_counter()
         cond = observation_conditioning(observations)
         style = np.repeat(self.style[None, :].astype(np.float32), B, axis=0)
+        if self.goal_neutral_radius > 0:  # neutral within the radius of the goal
+            near = [float(np.hypot(*(o.goal - o.position))) < self.goal_neutral_radius for o in observations]
+            style[np.asarray(near, dtype=bool)] = 0.0
         states = [self._episodes.setdefault(eid, _EpisodeState(seed=self.base_seed)) for eid in episode_ids]
         # each episode's noise comes from its own seed and step: the same sample path in any batch
         seeds = [[self.base_seed, st.seed, st.step] for st in states]
