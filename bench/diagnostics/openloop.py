@@ -147,13 +147,18 @@ def table(result: dict) -> str:
     return "\n".join(lines)
 
 
+def scene_arguments(p: argparse.ArgumentParser) -> None:
+    """The options every open-loop check takes: checkpoint, number of geometric_100 scenes, candidates, seed."""
+    p.add_argument("--checkpoint", default=None, help="a shipped checkpoint name or a path (default: the default)")
+    p.add_argument("--scenes", type=int, default=100, help="the first K geometric_100 scenes")
+    p.add_argument("--samples", type=int, default=5, help="candidates N per scene")
+    p.add_argument("--seed", type=int, default=0)
+
+
 def main(argv=None) -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--checkpoint", default=None)
-    p.add_argument("--scenes", type=int, default=100)
-    p.add_argument("--samples", type=int, default=5)
+    scene_arguments(p)
     p.add_argument("--steps", type=int, default=20)
-    p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", default=None, help="also write the table to this Markdown file")
     args = p.parse_args(argv)
     res = run(args.checkpoint, args.scenes, args.samples, args.steps, args.seed)

@@ -26,7 +26,7 @@ import time
 
 import numpy as np
 
-from bench.diagnostics.openloop import STYLES, conditioning, mean_measure, scene_measures
+from bench.diagnostics.openloop import STYLES, conditioning, mean_measure, scene_arguments, scene_measures
 from bench.provenance import cpu_description
 
 REFERENCE = "ddim:leading:20"
@@ -107,14 +107,14 @@ def table(rows: list) -> str:
 
 def main(argv=None) -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--checkpoint", default=None)
-    p.add_argument("--scenes", type=int, default=100)
-    p.add_argument("--samples", type=int, default=5)
-    p.add_argument("--seed", type=int, default=0)
+    scene_arguments(p)
     p.add_argument("--configs", nargs="+", default=list(DEFAULT_CONFIGS), help="solver:spacing:steps ...")
     args = p.parse_args(argv)
-    for c in args.configs:
-        parse_config(c)
+    try:
+        for c in args.configs:
+            parse_config(c)
+    except ValueError as exc:
+        raise SystemExit(f"error: {exc}")
     print(table(run(args.checkpoint, args.configs, args.scenes, args.samples, args.seed)))
 
 
