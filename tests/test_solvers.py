@@ -131,3 +131,26 @@ def test_sampler_and_planner_refuse_unsupported_solver_settings():
         SoGuDiffPlanner(solver="rk4")
     planner = SoGuDiffPlanner(solver="dpmpp_2m", timestep_spacing="matched", ddim_steps=10)
     assert planner.sampler.schedule.multistep and len(planner.sampler.schedule.timesteps) == 10
+
+
+def test_fast_sampler_follows_the_paper_sampler_on_fixed_noise():
+    """From the same noise on ``geometric_100`` scenes, the fast sampler's candidates (10 DPM-Solver++ 2M steps,
+    matched grid) stay within 0.05 m of the paper sampler's (20 DDIM steps) on average over waypoints
+    (0.022 m measured over 100 scenes and nine styles) and closer than 10 DDIM steps on diffusers' grid."""
+    from bench.diagnostics.openloop import conditioning
+    from envs.scenarios import get_scene
+    from planners.sogudiff.planner import DEFAULT_CHECKPOINT
+    from planners.sogudiff.runtime.sampler import GuidedSampler
+
+    cond = conditioning([get_scene("geometric_100", i) for i in (0, 30, 55, 80)])
+    style = np.array([[0, 0, 0, 0], [0, -1, 0, 0], [1, 0, 0, 0], [0, 0, 1, 0]], np.float32)
+
+    def sample(**kw):
+        return GuidedSampler(str(DEFAULT_CHECKPOINT), threads=1, **kw).sample(cond, style, seed=11)
+
+    paper = sample()
+    fast = sample(ddim_steps=10, solver="dpmpp_2m", timestep_spacing="matched")
+    ddim10 = sample(ddim_steps=10)
+    gap = np.linalg.norm(fast - paper, axis=-1).mean()
+    assert gap < 0.05
+    assert gap < np.linalg.norm(ddim10 - paper, axis=-1).mean()
