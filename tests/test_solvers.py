@@ -42,13 +42,12 @@ def test_dpmpp_2m_matches_diffusers_step(spacing, steps):
 
 
 def test_paper_sampler_schedule_is_ddim_leading():
+    """The default schedule is DDIM's (checked against diffusers in test_sogudiff_model) with no multistep term;
+    the matched grid at 20 steps is the same grid, and fewer steps start at the same timestep and end at 0."""
     abar = alphas_cumprod()
     s = sampler_schedule(abar, 20)
-    ts, c_x, c_eps = ddim_coefficients(abar, 20)
-    assert not s.multistep and list(s.timesteps) == list(ts)
-    np.testing.assert_array_equal(s.c_x, c_x)
-    np.testing.assert_array_equal(s.c_eps, c_eps)
-    # matched spacing at 20 steps is the same grid; fewer steps start at the same timestep and end at 0
+    ts, _, _ = ddim_coefficients(abar, 20)
+    assert not s.multistep and not s.c_d.any() and list(s.timesteps) == list(range(95, -1, -5))
     assert list(sampler_timesteps(100, 20, "matched")) == list(ts)
     assert list(sampler_timesteps(100, 10, "matched")) == [95, 84, 74, 63, 53, 42, 32, 21, 11, 0]
     assert sampler_schedule(abar, 10, "dpmpp_2m", "matched").multistep

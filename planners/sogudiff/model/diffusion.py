@@ -82,17 +82,10 @@ def ddim_timesteps(num_train_timesteps: int, steps: int) -> np.ndarray:
 def ddim_coefficients(abar: np.ndarray, steps: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Per DDIM step (eta = 0, set_alpha_to_one): timesteps ``t_j`` and ``(c_x, c_eps)`` with
     ``x_prev = c_x x + c_eps eps``, where ``x0 = (x - sqrt(1-abar_t) eps) / sqrt(abar_t)`` and
-    ``x_prev = sqrt(abar_prev) x0 + sqrt(1-abar_prev) eps`` (DDIM, Song et al. eq. 12)."""
-    abar = np.asarray(abar, dtype=np.float64)
-    k = abar.shape[0]
-    ts = ddim_timesteps(k, steps)
-    ratio = k // int(steps)
-    a_t = abar[ts]
-    prev = ts - ratio
-    a_prev = np.where(prev >= 0, abar[np.maximum(prev, 0)], 1.0)
-    c_x = np.sqrt(a_prev / a_t)
-    c_eps = np.sqrt(1.0 - a_prev) - np.sqrt(a_prev) * np.sqrt(1.0 - a_t) / np.sqrt(a_t)
-    return ts, c_x, c_eps
+    ``x_prev = sqrt(abar_prev) x0 + sqrt(1-abar_prev) eps`` (DDIM, Song et al. eq. 12); the paper's
+    sampler of :func:`sampler_schedule`."""
+    s = sampler_schedule(abar, steps)
+    return s.timesteps, s.c_x, s.c_eps
 
 
 SOLVERS = ("ddim", "dpmpp_2m")

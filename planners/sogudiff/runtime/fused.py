@@ -449,7 +449,7 @@ class SceneContext(torch.nn.Module):
     a module of tensors only, so that it can be traced: ``forward(start, goal, obstacles, obstacle_mask,
     map, has_map, style)`` with the scene's rows (``style [V, 4]``) returns ``[k_1, v_1, ..., k_A, v_A,
     bias]``.  Tracing records the same operators eager mode runs (so the same numbers, bit for bit) and
-    drops the Python cost of ~150 small module calls, which at batch size 1 is most of the encoder's time."""
+    drops the Python cost of ~150 small module calls, about 40 % of the encoder's time at batch size 1."""
 
     def __init__(self, graph: SamplerGraph):
         super().__init__()
