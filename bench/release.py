@@ -298,7 +298,7 @@ def write_manifest(artefact: Artefact, root: Path, repo: Path, jobs: dict[str, l
         "status": "complete" if stored_total >= planned_total else "partial",
         "episodes": stored_total,
         "planned_episodes": planned_total,
-        "wall_time_s": round(sum(float(s.get("wall_time_s", 0.0)) for s in sessions), 1),
+        "wall_time_s": round(sum(float(s.get("wall_time_s") or 0.0) for s in sessions), 1),
         # the hashes as of the last session that ran jobs here: a rewrite without one keeps what those rows used
         "checkpoints": checkpoint_hashes(repo) if session is not None or not (old or {}).get("checkpoints")
         else old["checkpoints"],
@@ -369,16 +369,17 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     with ReleaseLock(root):
         for artefact in artefacts:
             started = datetime.now(timezone.utc).isoformat(timespec="seconds")
+            t0, failed = time.monotonic(), False
             try:
-                wall = run_artefact(artefact, root)
-            except RuntimeError as exc:
+                run_artefact(artefact, root)
+            except RuntimeError as exc:  # a job failed or was stopped: its stored rows stay and count
                 failures.append(str(exc))
-                wall = None
+                failed = True
             from bench.evaluate import git_commit
 
             session = {"started": started, "commit": git_commit(), "machine": machine(),
-                       "wall_time_s": round(wall, 1) if wall is not None else None}
-            if wall is None:
+                       "wall_time_s": round(time.monotonic() - t0, 1)}
+            if failed:
                 session["failed"] = True
             _finish_artefact(artefact, root, repo, jobs[artefact.name], session)
         _write_pages(plan, root, args)

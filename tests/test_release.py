@@ -167,3 +167,26 @@ def test_the_readme_block_is_rebuilt_from_the_stored_rows(tmp_path):
 def test_an_unknown_table_is_refused(tmp_path):
     with pytest.raises(ValueError, match="tables"):
         release.load_plan(_plan(tmp_path, "artefacts:\n  a: {tables: [pareto], runs: [{overrides: [planner=orca]}]}"))
+
+
+def test_a_stopped_session_is_recorded_with_its_time_and_later_rewrites_keep_working(tmp_path):
+    """A release stopped mid-run records its session as failed, with the time it ran; a manifest written by an
+    older release with no time for a failed session (``wall_time_s: null``) still rewrites."""
+    plan = _plan(tmp_path, """
+        artefacts:
+          tiny:
+            runs:
+              - overrides: [planner=straight, suite=random_crowd, suite.stop=2]
+    """)
+    root = tmp_path / "ref"
+    assert release.main(["--plan", str(plan), "--root", str(root), "--docs", ""]) == 0
+    path = root / "tiny" / "MANIFEST.yaml"
+    manifest = yaml.safe_load(path.read_text())
+    manifest["sessions"].append({"started": "2026-12-17T00:00:00+00:00", "wall_time_s": None, "failed": True})
+    path.write_text(yaml.safe_dump(manifest))
+    artefact = release.load_plan(plan)[0]
+    jobs = {r.dir: release.planned_jobs(r) for r in artefact.runs}
+    session = {"started": "2026-12-17T01:00:00+00:00", "wall_time_s": 2.5, "failed": True}
+    rewritten = release.write_manifest(artefact, root, release.REPO_ROOT, jobs, session)
+    assert rewritten["wall_time_s"] == round(manifest["wall_time_s"] + 2.5, 1)
+    assert rewritten["sessions"][-1]["failed"] is True
