@@ -4,7 +4,7 @@ command: python -m bench.release --only table2
 runs:
 - python -m bench.evaluate -m experiment=table2_single_axis suite=geometric hydra.sweep.dir=results/reference/table2
 status: partial
-episodes: 1148
+episodes: 2360
 planned_episodes: 8500
 wall_time_s: 0
 checkpoints:
@@ -39,7 +39,7 @@ jobs:
     - 47d26e347186
     errors: 0
   planner.style={prox:-0.5,pass:0,yield:0,group:0},suite=geometric:
-    episodes: 148
+    episodes: 500
     planned: 500
     label: sogudiff (prox=-0.5)
     config_hash: 6ddc7dc5a021
@@ -47,13 +47,28 @@ jobs:
     - geometric
     commits:
     - 47d26e347186
+    - efdd1b6a5d98
     errors: 0
   planner.style={prox:0.5,pass:0,yield:0,group:0},suite=geometric:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sogudiff (prox=+0.5)
+    config_hash: 8b24b6d3558e
+    suite:
+    - geometric
+    commits:
+    - efdd1b6a5d98
+    errors: 0
   planner.style={prox:1,pass:0,yield:0,group:0},suite=geometric:
-    episodes: 0
+    episodes: 360
     planned: 500
+    label: sogudiff (prox=+1)
+    config_hash: 391f014e0528
+    suite:
+    - geometric
+    commits:
+    - efdd1b6a5d98
+    errors: 0
   planner.style={prox:0,pass:-1,yield:0,group:0},suite=geometric:
     episodes: 0
     planned: 500

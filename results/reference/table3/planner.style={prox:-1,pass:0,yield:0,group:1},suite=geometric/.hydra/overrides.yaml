@@ -1,0 +1,4 @@
+- planner.style={prox:-1,pass:0,yield:0,group:1}
+- experiment=table3_composition
+- suite=geometric
+- run.progress=False
