@@ -153,3 +153,19 @@ def test_fast_sampler_follows_the_paper_sampler_on_fixed_noise():
     gap = np.linalg.norm(fast - paper, axis=-1).mean()
     assert gap < 0.05
     assert gap < np.linalg.norm(ddim10 - paper, axis=-1).mean()
+
+
+def test_scene_threads_give_the_same_samples_bit_for_bit():
+    """The fused runtime's scenes split over threads: every scene's samples equal those of one thread."""
+    from planners.sogudiff.planner import DEFAULT_CHECKPOINT
+    from planners.sogudiff.runtime.sampler import GuidedSampler
+
+    cond = _scenes(5)
+    style = np.tile(np.array([[0.5, -1.0, 0.0, 0.0]], np.float32), (5, 1))
+    kw = dict(num_samples=3, ddim_steps=4, threads=1, solver="dpmpp_2m", timestep_spacing="matched")
+    one = GuidedSampler(str(DEFAULT_CHECKPOINT), **kw).sample(cond, style, seed=3)
+    for k in (2, 3, 8):
+        many = GuidedSampler(str(DEFAULT_CHECKPOINT), scene_threads=k, **kw).sample(cond, style, seed=3)
+        np.testing.assert_array_equal(many, one)
+    with pytest.raises(ValueError, match="scene_threads = 0"):
+        GuidedSampler(str(DEFAULT_CHECKPOINT), scene_threads=0)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import statistics
 import time
 
@@ -94,6 +95,10 @@ def bench_sogudiff(num_scenes: int = 8, steps: int = 20) -> None:
     for label, planner in samplers:
         for batch in (8, 32):
             rows.append(_batch_row(planner, label, batch, singles[label]))
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    if cores > 1:  # the batch's scenes on one thread per core (planner.scene_threads)
+        threaded = SoGuDiffPlanner(threads=1, scene_threads=cores, **fast)
+        rows.append(_batch_row(threaded, f"{fast_label}, {cores} scene threads", 32, singles[fast_label]))
     try:
         from planners.sogudiff.runtime.bf16 import check_compiler, cpu_has_fast_bf16
 

@@ -27,7 +27,8 @@ One control step (paper Sec. IV-B/IV-C), per episode:
 5. the (v, omega) of the projected state at t = 0.25 s within the robot's limits.
 
 ``act_batch`` samples the candidates of all episodes in one model call (with ``backend = bf16``,
-batches of 4 or more run the compiled bfloat16 sampler of :mod:`planners.sogudiff.runtime.bf16`).  The
+batches of 4 or more run the compiled bfloat16 sampler of :mod:`planners.sogudiff.runtime.bf16`; with
+``scene_threads = k``, the fused runtime samples the batch's scenes on k threads).  The
 style vector, per-axis weights, guidance mode, N and the sampler's steps can change during
 an episode (:meth:`set_style`, :meth:`configure`).  Per-stage latencies are
 reported through :meth:`step_info`; the plan and every candidate of the last step
@@ -128,7 +129,8 @@ class SoGuDiffPlanner(Planner):
                  num_samples: int = 5, ddim_steps: int = 20, use_projection: bool = True, threads: int = 2,
                  backend: str = "fused", seed: int = 0, projection: Optional[dict] = None,
                  retry_candidates: int = 0, evasive_stop: bool = False, escape_headings: int = 0,
-                 solver: str = "ddim", timestep_spacing: str = "leading", goal_neutral_radius: float = 0.0):
+                 solver: str = "ddim", timestep_spacing: str = "leading", goal_neutral_radius: float = 0.0,
+                 scene_threads: int = 1):
         from planners.sogudiff.projection.ocp import FeasibilityProjection, ProjectionConfig
         from planners.sogudiff.runtime.sampler import GuidedSampler
 
@@ -156,7 +158,8 @@ class SoGuDiffPlanner(Planner):
         self._sampler_kwargs = dict(num_samples=int(num_samples), ddim_steps=int(ddim_steps), mode=guidance_mode,
                                     style_weight=style_weight, scene_weight=float(scene_weight),
                                     normalize_weights=bool(normalize_weights), threads=int(threads),
-                                    backend=backend, solver=solver, timestep_spacing=timestep_spacing)
+                                    backend=backend, solver=solver, timestep_spacing=timestep_spacing,
+                                    scene_threads=scene_threads)
         self.sampler = GuidedSampler(str(path), **self._sampler_kwargs)
         self.projection = FeasibilityProjection(ProjectionConfig(**(projection or {})))
         self._episodes: dict[Any, _EpisodeState] = {}

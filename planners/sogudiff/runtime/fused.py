@@ -495,13 +495,43 @@ def scene_context(graph: SamplerGraph, feeds: dict, encode=None):
     return kv, torch.cat([o[-1] for o in outs])
 
 
-class FusedRunner:
-    """Encoder and K/V in torch (once per call), then the numba kernel for the whole DDIM loop."""
+def _kernel_context(kv, bias, rows: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The kernel's K/V buffer, its offsets and the key bias for the token sets ``rows`` (scene-major)."""
+    parts, table, off = [], [], 0
+    for k, v in kv:
+        kk, vv = k[rows].numpy().ravel(), v[rows].numpy().ravel()
+        table.append([off, off + kk.size])
+        parts += [kk, vv]
+        off += kk.size + vv.size
+    bias2 = bias[rows].numpy()
+    return (np.concatenate(parts).astype(np.float32), np.asarray(table, np.int64),
+            np.ascontiguousarray(bias2.reshape(bias2.shape[0], -1), dtype=np.float32))
 
-    def __init__(self, graph: SamplerGraph, packed: FusedUNet, time_terms: np.ndarray, threads: int):
+
+class FusedRunner:
+    """Encoder and K/V in torch (once per call), then the numba kernel for the whole sampling loop.
+
+    ``scene_threads > 1`` splits a batch's scenes into that many contiguous groups and runs the kernel on
+    each in its own thread (the kernel releases the GIL).  Every scene runs its own matrix products in
+    any group, so the samples are bit for bit those of one thread; the encoder stays on one thread."""
+
+    def __init__(self, graph: SamplerGraph, packed: FusedUNet, time_terms: np.ndarray, threads: int,
+                 scene_threads: int = 1):
         self.graph, self.packed, self.time_terms, self.threads = graph, packed, time_terms, threads
+        self.scene_threads = max(1, min(int(scene_threads), graph.b))
         self.kernel = fused_kernels()
         self.encode = None  # traced on the first call
+        self._pool = None
+
+    def _run(self, x0, kv, bias, coef, scenes: slice) -> np.ndarray:
+        g, p = self.graph, self.packed
+        kflat, table, bias2 = _kernel_context(kv, bias, slice(scenes.start * g.v, scenes.stop * g.v))
+        return self.kernel(x0[scenes.start * g.n:scenes.stop * g.n], p.flat, p.table, p.plan, p.io,
+                           p.first_attention, p.film, self.time_terms, np.asarray(g.c_x, np.float32),
+                           np.asarray(g.c_eps, np.float32), np.asarray(g.c_d, np.float32),
+                           np.asarray(g.alpha, np.float32), np.asarray(g.sigma, np.float32), kflat, table,
+                           bias2, np.ascontiguousarray(coef[scenes], np.float32), scenes.stop - scenes.start, g.v,
+                           g.n)
 
     def __call__(self, feeds: dict) -> np.ndarray:
         g, p = self.graph, self.packed
@@ -511,22 +541,19 @@ class FusedRunner:
             if self.encode is None:
                 self.encode = trace_scene_context(g, feeds)
             kv, bias = scene_context(g, feeds, self.encode)
-        parts, table, off = [], [], 0
-        for k, v in kv:
-            kk, vv = k.numpy().ravel(), v.numpy().ravel()
-            table.append([off, off + kk.size])
-            parts += [kk, vv]
-            off += kk.size + vv.size
-        kflat = np.concatenate(parts).astype(np.float32)
-        bias2 = np.ascontiguousarray(bias.numpy().reshape(bias.shape[0], -1), dtype=np.float32)
         cfg = p.cfg
         x0 = np.ascontiguousarray(feeds["noise"].transpose(0, 2, 1).reshape(g.b * g.n, cfg.horizon // cfg.patch,
                                                                             2 * cfg.patch))
-        with blas_threads(1):
-            x = self.kernel(x0, p.flat, p.table, p.plan, p.io, p.first_attention, p.film, self.time_terms,
-                            np.asarray(g.c_x, np.float32), np.asarray(g.c_eps, np.float32),
-                            np.asarray(g.c_d, np.float32), np.asarray(g.alpha, np.float32),
-                            np.asarray(g.sigma, np.float32), kflat,
-                            np.asarray(table, np.int64), bias2, np.ascontiguousarray(feeds["coef"], np.float32),
-                            g.b, g.v, g.n)
+        coef = feeds["coef"]
+        with blas_threads(1):  # set once here: the scene threads share OpenBLAS's (global) setting
+            if self.scene_threads == 1:
+                x = self._run(x0, kv, bias, coef, slice(0, g.b))
+            else:
+                from concurrent.futures import ThreadPoolExecutor
+
+                if self._pool is None:
+                    self._pool = ThreadPoolExecutor(self.scene_threads, thread_name_prefix="sogudiff-scenes")
+                bounds = np.linspace(0, g.b, self.scene_threads + 1).round().astype(int)
+                groups = [slice(int(a), int(b)) for a, b in zip(bounds[:-1], bounds[1:]) if b > a]
+                x = np.concatenate(list(self._pool.map(lambda sc: self._run(x0, kv, bias, coef, sc), groups)))
         return x.reshape(g.b, g.n, cfg.horizon, 2).transpose(0, 1, 3, 2)

@@ -24,7 +24,7 @@ from planners.sogudiff.runtime.torch_backend import TorchRunner
 
 
 def _fused(graph: SamplerGraph, sampler: "GuidedSampler", feeds: dict):
-    return FusedRunner(graph, sampler.packed, sampler.fused_time_terms, sampler.threads)
+    return FusedRunner(graph, sampler.packed, sampler.fused_time_terms, sampler.threads, sampler.scene_threads)
 
 
 def _torch(graph: SamplerGraph, sampler: "GuidedSampler", feeds: dict):
@@ -59,12 +59,14 @@ class GuidedSampler:
     ``solver`` / ``timestep_spacing``: ``ddim`` / ``leading`` (the paper's sampler, default) or the faster
     ``dpmpp_2m`` (DPM-Solver++ 2M, not on ``bf16``) and the ``matched`` spacing
     (:func:`~planners.sogudiff.model.diffusion.sampler_schedule`); ``ddim_steps`` is the number of steps of either.
+    ``scene_threads``: threads over the scenes of a batch in the fused backend (default 1; the samples are
+    the same bit for bit at any value).
     """
 
     def __init__(self, checkpoint: Union[str, "object", SoGuDiffCheckpoint], num_samples: int = 5,
                  ddim_steps: int = 20, mode: str = "per_axis", style_weight=5.0, scene_weight: float = 1.0,
                  normalize_weights: bool = True, threads: int = 2, backend: str = "fused", device: str = "cpu",
-                 solver: str = "ddim", timestep_spacing: str = "leading"):
+                 solver: str = "ddim", timestep_spacing: str = "leading", scene_threads: int = 1):
         if backend not in BACKENDS:
             raise ValueError(f"backend = {backend!r}; allowed: {list(BACKENDS)}")
         if solver not in SOLVERS:
@@ -78,6 +80,10 @@ class GuidedSampler:
             raise ValueError(f"num_samples = {num_samples!r}; allowed: an integer >= 1")
         if int(threads) < 1:
             raise ValueError(f"threads = {threads!r}; allowed: an integer >= 1")
+        if isinstance(scene_threads, bool) or int(scene_threads) != scene_threads or scene_threads < 1:
+            raise ValueError(f"scene_threads = {scene_threads!r}; allowed: an integer >= 1 (threads over the scenes "
+                             f"of a batch, fused backend)")
+        self.scene_threads = int(scene_threads)
         if backend != "torch" and str(device) != "cpu":
             raise ValueError(f"device = {device!r} with backend={backend!r}; only backend='torch' runs on {device!r}")
         self.checkpoint = checkpoint if isinstance(checkpoint, SoGuDiffCheckpoint) else load_checkpoint(checkpoint)
