@@ -59,6 +59,12 @@ artefacts:
     pool_with: [table1]
     runs:
       - overrides: [planner=sogudiff, suite=random_crowd, "planner.style.prox=-1.0,-0.75,-0.5,-0.25,0.25,0.5,0.75,1.0"]
+  eth_ucy:
+    title: "Table I's planners on the 500 recorded-crowd episodes of ETH and UCY, replayed and ORCA-seeded"
+    tables: [comparison, category]
+    page_reference: sogudiff (neutral)
+    runs:
+      - overrides: [experiment=table1_eth_ucy]
   deploy:
     title: "SoGuDiff with the deployment options (planner=sogudiff_deploy), neutral, on random_crowd and geometric"
     runs:
