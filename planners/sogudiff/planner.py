@@ -188,7 +188,7 @@ class SoGuDiffPlanner(Planner):
 
     def configure(self, **changes) -> None:
         """Change guidance settings during an episode: style_weight, scene_weight, guidance_mode (as ``mode``),
-        normalize_weights, num_samples, ddim_steps, solver, timestep_spacing."""
+        normalize_weights, num_samples, ddim_steps, solver, timestep_spacing, scene_threads."""
         kw = dict(self._sampler_kwargs)
         if "guidance_mode" in changes:
             changes["mode"] = changes.pop("guidance_mode")
