@@ -4,9 +4,9 @@ command: python -m bench.release --only table2
 runs:
 - python -m bench.evaluate -m experiment=table2_single_axis suite=geometric hydra.sweep.dir=results/reference/table2
 status: partial
-episodes: 2360
+episodes: 2907
 planned_episodes: 8500
-wall_time_s: 0
+wall_time_s: 2447.7
 checkpoints:
   baselines/crowdnav_rl/checkpoints/dsrnn.pt: 2b4f60b5c01477a8
   baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
@@ -60,18 +60,26 @@ jobs:
     - efdd1b6a5d98
     errors: 0
   planner.style={prox:1,pass:0,yield:0,group:0},suite=geometric:
-    episodes: 360
+    episodes: 500
     planned: 500
     label: sogudiff (prox=+1)
     config_hash: 391f014e0528
     suite:
     - geometric
     commits:
+    - c175f687cf3a
     - efdd1b6a5d98
     errors: 0
   planner.style={prox:0,pass:-1,yield:0,group:0},suite=geometric:
-    episodes: 0
+    episodes: 407
     planned: 500
+    label: sogudiff (pass=-1)
+    config_hash: 49b362941678
+    suite:
+    - geometric
+    commits:
+    - c175f687cf3a
+    errors: 0
   planner.style={prox:0,pass:-0.5,yield:0,group:0},suite=geometric:
     episodes: 0
     planned: 500
@@ -105,4 +113,16 @@ jobs:
   planner.style={prox:0,pass:0,yield:0,group:1},suite=geometric:
     episodes: 0
     planned: 500
-sessions: []
+sessions:
+- started: '2026-12-18T00:02:05+00:00'
+  commit: c175f687cf3a
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 2447.7
+  failed: true

@@ -4,9 +4,9 @@ command: python -m bench.release --only table3
 runs:
 - python -m bench.evaluate -m experiment=table3_composition suite=geometric hydra.sweep.dir=results/reference/table3
 status: partial
-episodes: 887
+episodes: 1771
 planned_episodes: 3000
-wall_time_s: 0
+wall_time_s: 2446.6
 checkpoints:
   baselines/crowdnav_rl/checkpoints/dsrnn.pt: 2b4f60b5c01477a8
   baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
@@ -29,25 +29,52 @@ jobs:
     - efdd1b6a5d98
     errors: 0
   planner.style={prox:0,pass:1,yield:1,group:0},suite=geometric:
-    episodes: 387
+    episodes: 500
     planned: 500
     label: sogudiff (pass=+1, yield=+1)
     config_hash: caeb517b0a99
     suite:
     - geometric
     commits:
+    - c175f687cf3a
     - efdd1b6a5d98
     errors: 0
   planner.style={prox:1,pass:-1,yield:-1,group:0},suite=geometric:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sogudiff (prox=+1, pass=-1, yield=-1)
+    config_hash: 54bd94bed93b
+    suite:
+    - geometric
+    commits:
+    - c175f687cf3a
+    errors: 0
   planner.style={prox:0,pass:-1,yield:1,group:-1},suite=geometric:
-    episodes: 0
+    episodes: 271
     planned: 500
+    label: sogudiff (pass=-1, yield=+1, group=-1)
+    config_hash: 618fe2832881
+    suite:
+    - geometric
+    commits:
+    - c175f687cf3a
+    errors: 0
   planner.style={prox:1,pass:1,yield:1,group:1},suite=geometric:
     episodes: 0
     planned: 500
   planner.style={prox:-1,pass:-1,yield:-1,group:-1},suite=geometric:
     episodes: 0
     planned: 500
-sessions: []
+sessions:
+- started: '2026-12-18T00:02:06+00:00'
+  commit: c175f687cf3a
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 2446.6
+  failed: true

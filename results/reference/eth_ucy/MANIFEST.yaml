@@ -1,0 +1,155 @@
+artefact: eth_ucy
+title: Table I's planners on the 500 recorded-crowd episodes of ETH and UCY, replayed and ORCA-seeded
+command: python -m bench.release --only eth_ucy
+runs:
+- python -m bench.evaluate -m experiment=table1_eth_ucy hydra.sweep.dir=results/reference/eth_ucy
+status: partial
+episodes: 3748
+planned_episodes: 11000
+wall_time_s: 2140.6
+checkpoints:
+  baselines/crowdnav_rl/checkpoints/dsrnn.pt: 2b4f60b5c01477a8
+  baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
+  baselines/value_rl/checkpoints/lstm_rl.pt: fe204499c4050d84
+  baselines/value_rl/checkpoints/rgl.pt: 210167d5cfb0589e
+  baselines/value_rl/checkpoints/sarl.pt: a8047a780f2347b3
+  planners/sogudiff/checkpoints/sogudiff_default.pt: cac4f59e547eae55
+  planners/sogudiff/checkpoints/sogudiff_joint.pt: 18eefea62cf365bf
+  planners/sogudiff/checkpoints/sogudiff_pass.pt: e11ee9e124d8f268
+pool_with: []
+jobs:
+  planner=sogudiff,suite.mode=replay:
+    episodes: 500
+    planned: 500
+    label: sogudiff (neutral)
+    config_hash: 0bdbe819a514
+    suite:
+    - eth_ucy
+    commits:
+    - c175f687cf3a
+    errors: 0
+  planner=sfm,suite.mode=replay:
+    episodes: 500
+    planned: 500
+    label: sfm
+    config_hash: b33057835512
+    suite:
+    - eth_ucy
+    commits:
+    - c175f687cf3a
+    errors: 0
+  planner=orca,suite.mode=replay:
+    episodes: 500
+    planned: 500
+    label: orca
+    config_hash: 41916f2f80b0
+    suite:
+    - eth_ucy
+    commits:
+    - c175f687cf3a
+    errors: 0
+  planner=cadrl,suite.mode=replay:
+    episodes: 500
+    planned: 500
+    label: cadrl
+    config_hash: 19eb7dcf67a7
+    suite:
+    - eth_ucy
+    commits:
+    - c175f687cf3a
+    errors: 0
+  planner=lstm_rl,suite.mode=replay:
+    episodes: 500
+    planned: 500
+    label: lstm_rl
+    config_hash: 5d205bd4de80
+    suite:
+    - eth_ucy
+    commits:
+    - c175f687cf3a
+    errors: 0
+  planner=sarl,suite.mode=replay:
+    episodes: 500
+    planned: 500
+    label: sarl
+    config_hash: 4586e879206d
+    suite:
+    - eth_ucy
+    commits:
+    - c175f687cf3a
+    errors: 0
+  planner=rgl,suite.mode=replay:
+    episodes: 500
+    planned: 500
+    label: rgl
+    config_hash: c600f29bf647
+    suite:
+    - eth_ucy
+    commits:
+    - c175f687cf3a
+    errors: 0
+  planner=sicnav,suite.mode=replay:
+    episodes: 248
+    planned: 500
+    label: sicnav
+    config_hash: 5c7c16035e35
+    suite:
+    - eth_ucy
+    commits:
+    - c175f687cf3a
+    errors: 0
+  planner=sicnav_nonreactive,suite.mode=replay:
+    episodes: 0
+    planned: 500
+  planner=sicnav_np,suite.mode=replay:
+    episodes: 0
+    planned: 500
+  planner=mpc_cvmm,suite.mode=replay:
+    episodes: 0
+    planned: 500
+  planner=sogudiff,suite.mode=orca_seeded:
+    episodes: 0
+    planned: 500
+  planner=sfm,suite.mode=orca_seeded:
+    episodes: 0
+    planned: 500
+  planner=orca,suite.mode=orca_seeded:
+    episodes: 0
+    planned: 500
+  planner=cadrl,suite.mode=orca_seeded:
+    episodes: 0
+    planned: 500
+  planner=lstm_rl,suite.mode=orca_seeded:
+    episodes: 0
+    planned: 500
+  planner=sarl,suite.mode=orca_seeded:
+    episodes: 0
+    planned: 500
+  planner=rgl,suite.mode=orca_seeded:
+    episodes: 0
+    planned: 500
+  planner=sicnav,suite.mode=orca_seeded:
+    episodes: 0
+    planned: 500
+  planner=sicnav_nonreactive,suite.mode=orca_seeded:
+    episodes: 0
+    planned: 500
+  planner=sicnav_np,suite.mode=orca_seeded:
+    episodes: 0
+    planned: 500
+  planner=mpc_cvmm,suite.mode=orca_seeded:
+    episodes: 0
+    planned: 500
+sessions:
+- started: '2026-12-18T00:07:12+00:00'
+  commit: c175f687cf3a
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 2140.6
+  failed: true
