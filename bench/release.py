@@ -229,10 +229,9 @@ def _alive(pid: int) -> bool:
         return True
 
 
-def run_artefact(artefact: Artefact, root: Path, log=print) -> float:
-    """Run (or resume) every multirun of one artefact; returns the wall time spent.  A failing run is reported
-    and the next one still runs (its stored episodes are kept); the failure is raised at the end."""
-    start = time.monotonic()
+def run_artefact(artefact: Artefact, root: Path, log=print) -> None:
+    """Run (or resume) every multirun of one artefact.  A failing run is reported and the next one still runs
+    (its stored episodes are kept); the failure is raised at the end."""
     failed = []
     for run in artefact.runs:
         sweep_dir = root / artefact.name / run.dir if run.dir else root / artefact.name
@@ -240,11 +239,9 @@ def run_artefact(artefact: Artefact, root: Path, log=print) -> float:
         log(f"[release] {artefact.name}: {' '.join(cmd[1:])}")
         if subprocess.run(cmd).returncode != 0:
             failed.append(" ".join(run.overrides))
-    elapsed = time.monotonic() - start
     if failed:
         raise RuntimeError(f"{artefact.name}: these runs exited non-zero (their stored episodes are kept; rerun "
                            f"to resume): {failed}")
-    return elapsed
 
 
 # --- the manifest -------------------------------------------------------------------------------

@@ -472,11 +472,15 @@ def trace_scene_context(graph: SamplerGraph, feeds: dict):
     module = SceneContext(graph).eval()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # the tracer's notes on constants it records
-        return torch.jit.trace(module, _scene_args(graph, feeds, 0), check_trace=False)
+        return torch.jit.trace(module, _scene_args(graph, _tensors(feeds), 0), check_trace=False)
 
 
-def _scene_args(graph: SamplerGraph, feeds: dict, b: int) -> tuple:
-    t = {k: torch.from_numpy(feeds[k]) for k in INPUTS}
+def _tensors(feeds: dict) -> dict:
+    """The conditioning feeds (and ``style``) as tensors sharing the arrays' memory."""
+    return {k: torch.from_numpy(feeds[k]) for k in INPUTS[:7]}
+
+
+def _scene_args(graph: SamplerGraph, t: dict, b: int) -> tuple:
     return tuple(t[k][b:b + 1] for k in INPUTS[:6]) + (t["style"][b:b + 1].expand(graph.v, -1),)
 
 
@@ -489,7 +493,8 @@ def scene_context(graph: SamplerGraph, feeds: dict, encode=None):
     :class:`SceneContext` (default: the module in eager mode).
     """
     encode = encode or SceneContext(graph)
-    outs = [encode(*_scene_args(graph, feeds, b)) for b in range(graph.b)]
+    t = _tensors(feeds)
+    outs = [encode(*_scene_args(graph, t, b)) for b in range(graph.b)]
     kv = [(torch.cat([o[2 * i] for o in outs]), torch.cat([o[2 * i + 1] for o in outs]))
           for i in range((len(outs[0]) - 1) // 2)]
     return kv, torch.cat([o[-1] for o in outs])
