@@ -4,7 +4,7 @@ command: python -m bench.release --only eth_ucy
 runs:
 - python -m bench.evaluate -m experiment=table1_eth_ucy hydra.sweep.dir=results/reference/eth_ucy
 status: partial
-episodes: 3748
+episodes: 3795
 planned_episodes: 11000
 wall_time_s: 2140.6
 checkpoints:
@@ -89,13 +89,14 @@ jobs:
     - c175f687cf3a
     errors: 0
   planner=sicnav,suite.mode=replay:
-    episodes: 248
+    episodes: 295
     planned: 500
     label: sicnav
     config_hash: 5c7c16035e35
     suite:
     - eth_ucy
     commits:
+    - 3059bc34ce3f
     - c175f687cf3a
     errors: 0
   planner=sicnav_nonreactive,suite.mode=replay:

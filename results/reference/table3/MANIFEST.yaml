@@ -4,7 +4,7 @@ command: python -m bench.release --only table3
 runs:
 - python -m bench.evaluate -m experiment=table3_composition suite=geometric hydra.sweep.dir=results/reference/table3
 status: partial
-episodes: 1771
+episodes: 1803
 planned_episodes: 3000
 wall_time_s: 2446.6
 checkpoints:
@@ -50,13 +50,14 @@ jobs:
     - c175f687cf3a
     errors: 0
   planner.style={prox:0,pass:-1,yield:1,group:-1},suite=geometric:
-    episodes: 271
+    episodes: 303
     planned: 500
     label: sogudiff (pass=-1, yield=+1, group=-1)
     config_hash: 618fe2832881
     suite:
     - geometric
     commits:
+    - 3059bc34ce3f
     - c175f687cf3a
     errors: 0
   planner.style={prox:1,pass:1,yield:1,group:1},suite=geometric:
