@@ -21,6 +21,7 @@ lr: 1.0e-4               # DS-RNN: 4e-5 (a larger rate is a documented deviation
 critic_warmup_updates: 20
 init_log_std: -1.0       # the Gaussian's log-std after the warm start (DS-RNN starts at 0); null keeps it
 v_pref: 1.0
+goal_frame: false        # true: the robot node carries the goal as an offset from the robot (DS-RNN: absolute)
 slots: 10                # pedestrian slots (the environment observes the 10 nearest)
 env:
   dt: 0.25

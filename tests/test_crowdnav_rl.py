@@ -185,6 +185,17 @@ def test_encoder_rejects_an_episode_it_did_not_begin():
     assert math.isclose(float(out["pedestrian_mask"].sum()), float(obs.pedestrian_mask.sum()))
 
 
+
+def test_goal_frame_gives_the_goal_as_an_offset_from_the_robot():
+    obs = CrowdSim(get_scene("random_crowd", 3), SimConfig()).observation()
+    absolute, offset = ObservationEncoder("dsrnn"), ObservationEncoder("dsrnn", goal_frame=True)
+    for enc in (absolute, offset):
+        enc.begin(0)
+    a, o = absolute.encode([obs], [0])["robot_node"][0], offset.encode([obs], [0])["robot_node"][0]
+    np.testing.assert_allclose(a[3:5], obs.goal, atol=1e-6)
+    np.testing.assert_allclose(o[3:5], np.asarray(obs.goal) - np.asarray(obs.robot[:2]), atol=1e-5)
+    np.testing.assert_array_equal(np.delete(a, [3, 4]), np.delete(o, [3, 4]))
+
 # -- training, resume, planner ----------------------------------------------------------------------
 def tiny_cfg(tmp_path, name="dsrnn"):
     from hydra import compose, initialize_config_module
@@ -225,6 +236,7 @@ def test_training_resumes_and_the_planner_loads_its_checkpoint(tmp_path, capsys,
     cfg.lr = 1.0
     with pytest.raises(ValueError, match="another config"):
         train(cfg)
+    assert torch.load(run / "best.pt", weights_only=True)["encoder"]["goal_frame"] is False
     planner = RecurrentPPOPlanner(network=name, checkpoint=str(run / "best.pt"))
     logs = [lg for lg, _ in run_episodes(planner, [get_scene("random_crowd", i) for i in range(3)], batch_size=2)]
     assert len(logs) == 3 and all(lg.outcome.value in ("success", "timeout", "collision") for lg in logs)
@@ -248,6 +260,18 @@ def test_planner_is_the_same_alone_and_in_a_batch(tmp_path):
     with pytest.raises(ValueError, match="navistar"):
         RecurrentPPOPlanner(network="navistar", checkpoint=str(path))
 
+
+
+def test_goal_frame_reaches_the_checkpoint_and_the_planner(tmp_path):
+    from baselines.crowdnav_rl.planner import RecurrentPPOPlanner
+    from baselines.crowdnav_rl.train import train
+
+    cfg = tiny_cfg(tmp_path)
+    cfg.goal_frame, cfg.total_steps = True, 0
+    train(cfg)
+    path = tmp_path / "dsrnn" / "best.pt"
+    assert torch.load(path, weights_only=True)["encoder"]["goal_frame"] is True
+    assert RecurrentPPOPlanner(checkpoint=str(path)).policy.encoder.goal_frame is True
 
 def test_training_rejects_bad_keys(tmp_path):
     from baselines.crowdnav_rl.train import train

@@ -87,7 +87,8 @@ class Trainer:
         self.kwargs = OmegaConf.to_container(cfg.rl_network.kwargs, resolve=True)
         self.net = build_network(self.name, **self.kwargs)
         self.encoder = ObservationEncoder(self.net.input_kind, slots=int(cfg.slots), dt=self.sim_config.dt,
-                                          v_pref=float(cfg.v_pref), lidar_beams=int(cfg.rl_network.lidar_beams))
+                                          v_pref=float(cfg.v_pref), lidar_beams=int(cfg.rl_network.lidar_beams),
+                                          goal_frame=bool(cfg.goal_frame))
         self.ppo = PPOConfig(**OmegaConf.to_container(cfg.ppo, resolve=True))
         self.opt = torch.optim.Adam(self.net.parameters(), lr=float(cfg.lr), eps=1e-5)
         self.critic_opt = torch.optim.Adam(self.net.critic_parameters(), lr=float(cfg.lr), eps=1e-5)
@@ -138,7 +139,8 @@ class Trainer:
 
     def policy(self) -> RecurrentPolicy:
         enc = ObservationEncoder(self.encoder.kind, slots=self.encoder.slots, dt=self.encoder.dt,
-                                 v_pref=self.encoder.v_pref, lidar_beams=self.encoder.lidar_beams)
+                                 v_pref=self.encoder.v_pref, lidar_beams=self.encoder.lidar_beams,
+                                 goal_frame=self.encoder.goal_frame)
         return RecurrentPolicy(self.net, enc)
 
     def run_validation(self) -> dict:
