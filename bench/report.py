@@ -56,7 +56,7 @@ BEST_DIRECTION = {"sr": "max", "tr": "min", "cr": "min", "er": "min", "ttg": "mi
 
 COMPARISON_METRICS = ["sr", "tr", "cr", "er", "ttg", "pl", "mean_d", "psi"]
 STYLE_METRICS = ["sr", "tr", "cr", "er", "mean_d", "psb", "tcr", "pcr", "gsr", "circ"]
-CATEGORY_METRICS = ["sr", "cr", "er", "ttg", "mean_d", "psi", "psb", "tcr", "pcr", "gsr"]
+CATEGORY_METRICS = ["sr", "tr", "cr", "er", "ttg", "mean_d", "psi", "psb", "tcr", "pcr", "gsr"]
 
 
 # --- loading ---------------------------------------------------------------------------------

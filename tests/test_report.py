@@ -159,6 +159,7 @@ def test_tables_group_by_suite_style_and_category(results):
     assert {"psb", "tcr", "pcr", "gsr", "n_nonzero_psb"} <= set(style.columns)
     cat = R.category_table(df, suite="geometric", n_boot=N_BOOT)
     assert set(cat["category"]) == {"passing", "group"} and len(cat) == 6
+    np.testing.assert_allclose(cat["sr"] + cat["tr"] + cat["cr"] + cat["er"], 100.0)  # every outcome shown
     with pytest.raises(ValueError, match="circle_crossing"):
         R.comparison_table(df, suite="circle_crossing")
 
