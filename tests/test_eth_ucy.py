@@ -114,7 +114,7 @@ def test_replay_equals_the_recording_at_the_recorded_times(name):
     ids = sc.tracks.ids
     checked = 0
     for k in range(T + 1):
-        s = k * 0.25 / 0.4
+        s = k * 0.25 / sc.tracks.sample_dt
         if abs(s - round(s)) > 1e-12:
             continue
         frame = sc.meta["frame0"] + 10 * int(round(s))
@@ -127,6 +127,21 @@ def test_replay_equals_the_recording_at_the_recorded_times(name):
         checked += 1
     assert checked == T // 8 + 1
 
+
+def test_every_recording_runs_on_a_walking_clock():
+    """Median speed of every recording at its sample period lies in human walking range; biwi_eth's file,
+    resampled to 10 of the 6-frame annotation steps, walks at 1.5 m/s on its 2/3 s clock (2.4 m/s at 0.4 s)."""
+    medians = {}
+    for files in eth_ucy.SCENES.values():
+        for name in files:
+            rec = eth_ucy.load_recording(name)
+            steps = np.diff(rec.positions, axis=0)
+            k = np.arange(rec.positions.shape[0] - 1)[:, None]
+            moving = (k >= rec.first) & (k < rec.last)
+            medians[name] = float(np.median(np.hypot(steps[..., 0], steps[..., 1])[moving])) / rec.sample_dt
+    assert eth_ucy.load_recording("biwi_eth").sample_dt == pytest.approx(2.0 / 3.0)
+    assert eth_ucy.load_recording("biwi_hotel").sample_dt == 0.4
+    assert all(0.4 <= v <= 1.6 for v in medians.values()), medians
 
 def test_replay_interpolates_between_samples_and_the_count_changes():
     sc = get_scene("eth_ucy_univ", 2)

@@ -54,8 +54,13 @@ SCENE_SIZE = 100  #: episodes per scene
 SUITE = "eth_ucy"
 SIZE = SCENE_SIZE * len(SCENES)
 SEED_OFFSET = 24_000
-SAMPLE_DT = 0.4  #: seconds per recorded sample (10 frames)
-FRAMES_PER_SAMPLE = 10
+FRAMES_PER_SAMPLE = 10  #: frames between consecutive samples of every file
+SAMPLE_DT = 0.4  #: seconds per sample (10 frames at 25 frames/s), except where ``SAMPLE_DT_OF`` says otherwise
+#: Recordings whose frame numbers run on another clock.  ETH's own annotation of ``biwi_eth`` samples every 6
+#: frames and states 0.4 s per sample; the redistributed file is resampled to every 10 frames of that clock,
+#: so one of its samples spans 10 / 6 x 0.4 s (docs/scenes.md: the people then walk at a median 1.5 m/s
+#: rather than 2.4).
+SAMPLE_DT_OF = {"biwi_eth": 0.4 * 10.0 / 6.0}
 TRACK_SPAN = 60.0  #: seconds of recording stored with each episode (covers time limits up to 60 s)
 WALK_CELL = 0.5  #: cell size of the walkable extent [m]
 START_CLEARANCE = 1.0  #: robot start to any pedestrian during the first ``CLEARANCE_TIME`` [m]
@@ -97,6 +102,7 @@ class Recording:
 
     name: str
     frame0: int
+    sample_dt: float
     positions: np.ndarray
     first: np.ndarray
     last: np.ndarray
@@ -111,7 +117,7 @@ def read_recording_file(name: str) -> np.ndarray:
 
 @functools.lru_cache(maxsize=None)
 def load_recording(name: str) -> Recording:
-    """Recording ``name`` (a file stem of ``SCENES``) on its 0.4 s grid (read once per process)."""
+    """Recording ``name`` (a file stem of ``SCENES``) on its sample grid (read once per process)."""
     rows = read_recording_file(name)
     frames = rows[:, 0].astype(np.int64)
     frame0 = int(frames.min())
@@ -139,7 +145,7 @@ def load_recording(name: str) -> Recording:
     counts = inside.sum(axis=1)
     for arr in (pos, first, last, ids, counts):
         arr.setflags(write=False)
-    return Recording(name, frame0, pos, first, last, ids, counts)
+    return Recording(name, frame0, SAMPLE_DT_OF.get(name, SAMPLE_DT), pos, first, last, ids, counts)
 
 
 @functools.lru_cache(maxsize=None)
@@ -167,7 +173,7 @@ def window_tracks(rec: Recording, s0: int, num_samples: int) -> PedestrianTracks
     """The tracks of everyone recorded in samples ``s0 .. s0 + num_samples - 1`` of ``rec``, re-timed to start at 0."""
     s1 = s0 + num_samples - 1
     sel = np.flatnonzero((rec.first <= s1) & (rec.last >= s0))
-    return PedestrianTracks(sample_dt=SAMPLE_DT, positions=rec.positions[s0:s1 + 1, sel],
+    return PedestrianTracks(sample_dt=rec.sample_dt, positions=rec.positions[s0:s1 + 1, sel],
                             first=np.maximum(rec.first[sel] - s0, 0), last=np.minimum(rec.last[sel] - s0, s1 - s0),
                             ids=rec.ids[sel])
 
@@ -181,14 +187,14 @@ def _track_arrays(rec: Recording, s0: int, tracks: PedestrianTracks) -> dict:
     vel = np.zeros((n, 2))
     if P.shape[0] > 1:
         moving = present0 & (tracks.last > 0)
-        vel[moving] = (P[1, moving] - P[0, moving]) / SAMPLE_DT
+        vel[moving] = (P[1, moving] - P[0, moving]) / rec.sample_dt
     goals = rec.positions[rec.last[cols], cols]
     speeds = np.zeros(n)
     for i, j in enumerate(cols):
         a, b = rec.first[j], rec.last[j]
         if b > a:
             steps = np.diff(rec.positions[a:b + 1, j], axis=0)
-            speeds[i] = float(np.sum(np.hypot(steps[:, 0], steps[:, 1]))) / ((b - a) * SAMPLE_DT)
+            speeds[i] = float(np.sum(np.hypot(steps[:, 0], steps[:, 1]))) / ((b - a) * rec.sample_dt)
     return dict(ped_positions=P[0].copy(), ped_velocities=vel, ped_goals=goals, ped_pref_speeds=speeds,
                 ped_radii=np.full(n, DEFAULT_RADIUS), ped_group_ids=np.full(n, -1, dtype=np.int64))
 
@@ -197,7 +203,7 @@ def _early_positions(tracks: PedestrianTracks) -> np.ndarray:
     """Positions ``(M, 2)`` of every pedestrian present at a sample within the first ``CLEARANCE_TIME`` (and at
     the interpolated quarter-second steps between them)."""
     pos, _, active = replay_states(tracks, 0.25, int(round(CLEARANCE_TIME / 0.25)) + 1)
-    k = int(math.ceil(CLEARANCE_TIME / SAMPLE_DT - 1e-9)) + 1
+    k = int(math.ceil(CLEARANCE_TIME / tracks.sample_dt - 1e-9)) + 1
     rec_present = tracks.present()[:k]
     return np.vstack([pos[active], tracks.positions[:k][rec_present]])
 
@@ -220,7 +226,7 @@ def generate_scene(scene: str, k: int, mode: str = "replay", suite: str = "", in
     rec = load_recording(files[k % len(files)])
     rng = np.random.default_rng(seed)
     cells = walkable_cells(scene)
-    K = int(round(TRACK_SPAN / SAMPLE_DT)) + 1
+    K = int(round(TRACK_SPAN / rec.sample_dt)) + 1
     F = rec.positions.shape[0]
     candidates = np.flatnonzero(rec.counts[:F - K + 1] > 0)
     lo, hi = GOAL_DISTANCE
