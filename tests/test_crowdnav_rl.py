@@ -195,6 +195,11 @@ def test_goal_frame_gives_the_goal_as_an_offset_from_the_robot():
     np.testing.assert_allclose(a[3:5], obs.goal, atol=1e-6)
     np.testing.assert_allclose(o[3:5], np.asarray(obs.goal) - np.asarray(obs.robot[:2]), atol=1e-5)
     np.testing.assert_array_equal(np.delete(a, [3, 4]), np.delete(o, [3, 4]))
+    absolute, offset = ObservationEncoder("height"), ObservationEncoder("height", goal_frame=True)
+    a, o = absolute.encode([obs], [0])["robot_node"][0], offset.encode([obs], [0])["robot_node"][0]
+    np.testing.assert_allclose(a[2:4], obs.goal, atol=1e-6)
+    np.testing.assert_allclose(o[2:4], np.asarray(obs.goal) - np.asarray(obs.robot[:2]), atol=1e-5)
+    np.testing.assert_array_equal(np.delete(a, [2, 3]), np.delete(o, [2, 3]))
 
 # -- training, resume, planner ----------------------------------------------------------------------
 def tiny_cfg(tmp_path, name="dsrnn"):

@@ -10,6 +10,10 @@
   the robot ``[0, 0, 1, 0]``, each pedestrian ``[dx, dy, 0, 1]`` (stable slots) and the goal
   ``[gx - px, gy - py, 1, 0]`` - with their visibility mask, and DS-RNN's robot node.
 
+With ``goal_frame`` the robot node's ``(gx, gy)`` is the goal's offset from the robot, ``(gx - px, gy - py)``,
+instead of the absolute goal (a deviation from the originals: in our scenes start and goal lie anywhere in a
+15 m square, and the offset spares the network learning the subtraction).
+
 :class:`ObservationEncoder` keeps the per-episode slot memory, keyed by any hashable episode key.
 """
 
@@ -101,11 +105,10 @@ class ObservationEncoder:
         vel = robot_velocity(robot)
         m = mask[..., None]
         out: dict[str, np.ndarray] = {"pedestrian_mask": mask.astype(np.float32)}
+        # goal_frame: the goal as an offset from the robot in place of the absolute goal
+        node_goal = goal - robot[:, :2] if self.goal_frame else goal
         if self.kind in ("dsrnn", "navistar"):
-            if self.goal_frame:  # the goal as an offset from the robot in place of the absolute goal
-                gx, gy = goal[:, 0] - robot[:, 0], goal[:, 1] - robot[:, 1]
-            else:
-                gx, gy = goal[:, 0], goal[:, 1]
+            gx, gy = node_goal[:, 0], node_goal[:, 1]
             out["robot_node"] = np.stack([robot[:, 0], robot[:, 1], radius, gx, gy,
                                           np.full(len(radius), self.v_pref), robot[:, 2]], axis=1)
             rel = (peds[..., :2] - robot[:, None, :2]) * m
@@ -128,7 +131,7 @@ class ObservationEncoder:
             vx, vy = peds[..., 2], peds[..., 3]
             out["spatial_edges"] = np.stack([c * dx + s * dy, c * dy - s * dx, c * vx + s * vy, c * vy - s * vx],
                                             axis=-1) * m
-            out["robot_node"] = np.concatenate([robot[:, :2], goal, robot[:, 2:3], vel], axis=1)
+            out["robot_node"] = np.concatenate([robot[:, :2], node_goal, robot[:, 2:3], vel], axis=1)
             if self.lidar_beams:
                 out["lidar"] = np.stack([lidar_scan(o.local_map, self.map_resolution, self.lidar_beams,
                                                     self.lidar_range) for o in observations])
