@@ -21,7 +21,7 @@ lr: 1.0e-4               # DS-RNN: 4e-5 (a larger rate is a documented deviation
 critic_warmup_updates: 20
 init_log_std: -1.0       # the Gaussian's log-std after the warm start (DS-RNN starts at 0); null keeps it
 v_pref: 1.0
-goal_frame: false        # true: the robot node carries the goal as an offset from the robot (DS-RNN: absolute)
+goal_frame: true         # the robot node carries the goal as an offset from the robot (originals: absolute goal)
 slots: 10                # pedestrian slots (the environment observes the 10 nearest)
 env:
   dt: 0.25
@@ -37,15 +37,15 @@ ppo:                     # DS-RNN's PPO
   max_grad_norm: 0.5
 bc:                      # behaviour cloning from the ORCA robot (0 episodes: no warm start)
   episodes: 600
-  epochs: 6
+  epochs: 20
   batch_episodes: 8
   noise_std: 0.3         # DART: the expert executes its velocity plus this noise (m/s), labels stay clean
   lr: 1.0e-3
   safety_inflation: 0.15
   seed_offset: 10000000  # demonstration seeds train_seed + seed_offset + k
-  dagger_rounds: 1       # rounds of: run the network, label its states with ORCA's velocity, clone again
+  dagger_rounds: 2       # rounds of: run the network, label its states with ORCA's velocity, clone again
   dagger_episodes: 200
-  dagger_epochs: 2
+  dagger_epochs: 6
 hydra:
   run:
     dir: ${out_dir}/.hydra

@@ -241,7 +241,7 @@ def test_training_resumes_and_the_planner_loads_its_checkpoint(tmp_path, capsys,
     cfg.lr = 1.0
     with pytest.raises(ValueError, match="another config"):
         train(cfg)
-    assert torch.load(run / "best.pt", weights_only=True)["encoder"]["goal_frame"] is False
+    assert torch.load(run / "best.pt", weights_only=True)["encoder"]["goal_frame"] is True  # the default
     planner = RecurrentPPOPlanner(network=name, checkpoint=str(run / "best.pt"))
     logs = [lg for lg, _ in run_episodes(planner, [get_scene("random_crowd", i) for i in range(3)], batch_size=2)]
     assert len(logs) == 3 and all(lg.outcome.value in ("success", "timeout", "collision") for lg in logs)
@@ -272,11 +272,11 @@ def test_goal_frame_reaches_the_checkpoint_and_the_planner(tmp_path):
     from baselines.crowdnav_rl.train import train
 
     cfg = tiny_cfg(tmp_path)
-    cfg.goal_frame, cfg.total_steps = True, 0
+    cfg.goal_frame, cfg.total_steps = False, 0  # the originals' absolute goal
     train(cfg)
     path = tmp_path / "dsrnn" / "best.pt"
-    assert torch.load(path, weights_only=True)["encoder"]["goal_frame"] is True
-    assert RecurrentPPOPlanner(checkpoint=str(path)).policy.encoder.goal_frame is True
+    assert torch.load(path, weights_only=True)["encoder"]["goal_frame"] is False
+    assert RecurrentPPOPlanner(checkpoint=str(path)).policy.encoder.goal_frame is False
 
 def test_training_rejects_bad_keys(tmp_path):
     from baselines.crowdnav_rl.train import train
