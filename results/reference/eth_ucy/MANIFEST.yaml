@@ -4,9 +4,9 @@ command: python -m bench.release --only eth_ucy
 runs:
 - python -m bench.evaluate -m experiment=table1_eth_ucy hydra.sweep.dir=results/reference/eth_ucy
 status: partial
-episodes: 3795
+episodes: 5745
 planned_episodes: 11000
-wall_time_s: 2140.6
+wall_time_s: 3410.1
 checkpoints:
   baselines/crowdnav_rl/checkpoints/dsrnn.pt: 2b4f60b5c01477a8
   baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
@@ -26,6 +26,7 @@ jobs:
     suite:
     - eth_ucy
     commits:
+    - 687b0af43831
     - c175f687cf3a
     errors: 0
   planner=sfm,suite.mode=replay:
@@ -36,6 +37,7 @@ jobs:
     suite:
     - eth_ucy
     commits:
+    - 687b0af43831
     - c175f687cf3a
     errors: 0
   planner=orca,suite.mode=replay:
@@ -46,6 +48,7 @@ jobs:
     suite:
     - eth_ucy
     commits:
+    - 687b0af43831
     - c175f687cf3a
     errors: 0
   planner=cadrl,suite.mode=replay:
@@ -56,6 +59,7 @@ jobs:
     suite:
     - eth_ucy
     commits:
+    - 687b0af43831
     - c175f687cf3a
     errors: 0
   planner=lstm_rl,suite.mode=replay:
@@ -66,6 +70,7 @@ jobs:
     suite:
     - eth_ucy
     commits:
+    - 687b0af43831
     - c175f687cf3a
     errors: 0
   planner=sarl,suite.mode=replay:
@@ -76,6 +81,7 @@ jobs:
     suite:
     - eth_ucy
     commits:
+    - 687b0af43831
     - c175f687cf3a
     errors: 0
   planner=rgl,suite.mode=replay:
@@ -86,10 +92,11 @@ jobs:
     suite:
     - eth_ucy
     commits:
+    - 687b0af43831
     - c175f687cf3a
     errors: 0
   planner=sicnav,suite.mode=replay:
-    episodes: 295
+    episodes: 500
     planned: 500
     label: sicnav
     config_hash: 5c7c16035e35
@@ -97,20 +104,52 @@ jobs:
     - eth_ucy
     commits:
     - 3059bc34ce3f
+    - 687b0af43831
     - c175f687cf3a
+    - c7537319e33b
     errors: 0
   planner=sicnav_nonreactive,suite.mode=replay:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sicnav (non-reactive lower level)
+    config_hash: 566c7bc4877b
+    suite:
+    - eth_ucy
+    commits:
+    - 687b0af43831
+    - c7537319e33b
+    errors: 0
   planner=sicnav_np,suite.mode=replay:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sicnav_np
+    config_hash: efed42a99bd4
+    suite:
+    - eth_ucy
+    commits:
+    - 687b0af43831
+    - c7537319e33b
+    errors: 0
   planner=mpc_cvmm,suite.mode=replay:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: mpc_cvmm
+    config_hash: 0042fc46f0c9
+    suite:
+    - eth_ucy
+    commits:
+    - 687b0af43831
+    errors: 0
   planner=sogudiff,suite.mode=orca_seeded:
-    episodes: 0
+    episodes: 245
     planned: 500
+    label: sogudiff (neutral)
+    config_hash: 0bdbe819a514
+    suite:
+    - eth_ucy_orca
+    commits:
+    - 687b0af43831
+    errors: 0
   planner=sfm,suite.mode=orca_seeded:
     episodes: 0
     planned: 500
@@ -153,4 +192,16 @@ sessions:
     torch: 2.13.0+cpu
     numpy: 2.4.6
   wall_time_s: 2140.6
+  failed: true
+- started: '2026-12-18T01:19:01+00:00'
+  commit: c7537319e33b
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 1269.5
   failed: true

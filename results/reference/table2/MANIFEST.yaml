@@ -4,7 +4,7 @@ command: python -m bench.release --only table2
 runs:
 - python -m bench.evaluate -m experiment=table2_single_axis suite=geometric hydra.sweep.dir=results/reference/table2
 status: partial
-episodes: 2912
+episodes: 2981
 planned_episodes: 8500
 wall_time_s: 2447.7
 checkpoints:
@@ -71,7 +71,7 @@ jobs:
     - efdd1b6a5d98
     errors: 0
   planner.style={prox:0,pass:-1,yield:0,group:0},suite=geometric:
-    episodes: 412
+    episodes: 481
     planned: 500
     label: sogudiff (pass=-1)
     config_hash: 49b362941678
@@ -80,6 +80,7 @@ jobs:
     commits:
     - 3059bc34ce3f
     - c175f687cf3a
+    - c7537319e33b
     errors: 0
   planner.style={prox:0,pass:-0.5,yield:0,group:0},suite=geometric:
     episodes: 0

@@ -2,7 +2,7 @@ hydra:
   run:
     dir: results/${name}/single/${job_dirname:${hydra.job.override_dirname}}
   sweep:
-    dir: /work/main/results/reference/table2
+    dir: /work/rel_a/table2
     subdir: ${job_dirname:${hydra.job.override_dirname}}
   launcher:
     _target_: hydra._internal.core_plugins.basic_launcher.BasicLauncher
@@ -113,7 +113,7 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.sweep.dir=/work/main/results/reference/table2
+    - hydra.sweep.dir=/work/rel_a/table2
     - hydra.mode=MULTIRUN
     task:
     - experiment=table2_single_axis

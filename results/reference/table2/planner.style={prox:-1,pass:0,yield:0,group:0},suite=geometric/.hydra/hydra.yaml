@@ -2,7 +2,7 @@ hydra:
   run:
     dir: results/${name}/single/${job_dirname:${hydra.job.override_dirname}}
   sweep:
-    dir: /work/main/results/reference/table2
+    dir: /work/rel_a/table2
     subdir: ${job_dirname:${hydra.job.override_dirname}}
   launcher:
     _target_: hydra._internal.core_plugins.basic_launcher.BasicLauncher
@@ -113,7 +113,7 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.sweep.dir=/work/main/results/reference/table2
+    - hydra.sweep.dir=/work/rel_a/table2
     - hydra.mode=MULTIRUN
     task:
     - planner.style={prox:-1,pass:0,yield:0,group:0}
@@ -157,7 +157,7 @@ hydra:
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /work/main/results/reference/table2/planner.style={prox:-1,pass:0,yield:0,group:0},suite=geometric
+    output_dir: /work/rel_a/table2/planner.style={prox:-1,pass:0,yield:0,group:0},suite=geometric
     choices:
       experiment: table2_single_axis
       suite: geometric

@@ -1,0 +1,4 @@
+- planner.style={prox:1,pass:1,yield:1,group:1}
+- experiment=table3_composition
+- suite=geometric
+- run.progress=False
