@@ -43,9 +43,9 @@ bc:                      # behaviour cloning from the ORCA robot (0 episodes: no
   lr: 1.0e-3
   safety_inflation: 0.15
   seed_offset: 10000000  # demonstration seeds train_seed + seed_offset + k
-  dagger_rounds: 2       # rounds of: run the network, label its states with ORCA's velocity, clone again
+  dagger_rounds: 4       # rounds of: run the network, label its states with ORCA's velocity, clone again
   dagger_episodes: 200
-  dagger_epochs: 6
+  dagger_epochs: 4
 hydra:
   run:
     dir: ${out_dir}/.hydra

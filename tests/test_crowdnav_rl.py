@@ -266,7 +266,6 @@ def test_planner_is_the_same_alone_and_in_a_batch(tmp_path):
         RecurrentPPOPlanner(network="navistar", checkpoint=str(path))
 
 
-
 def test_goal_frame_reaches_the_checkpoint_and_the_planner(tmp_path):
     from baselines.crowdnav_rl.planner import RecurrentPPOPlanner
     from baselines.crowdnav_rl.train import train
@@ -278,6 +277,7 @@ def test_goal_frame_reaches_the_checkpoint_and_the_planner(tmp_path):
     assert torch.load(path, weights_only=True)["encoder"]["goal_frame"] is False
     assert RecurrentPPOPlanner(checkpoint=str(path)).policy.encoder.goal_frame is False
 
+
 def test_training_rejects_bad_keys(tmp_path):
     from baselines.crowdnav_rl.train import train
 
@@ -287,7 +287,7 @@ def test_training_rejects_bad_keys(tmp_path):
         train(cfg)
 
 
-@pytest.mark.parametrize("name", ["dsrnn"])
+@pytest.mark.parametrize("name", ["dsrnn", "height"])
 def test_shipped_checkpoint_runs_two_evaluation_episodes(tmp_path, name):
     import subprocess
     import sys
