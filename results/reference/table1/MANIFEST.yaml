@@ -4,10 +4,12 @@ command: python -m bench.release --only table1
 runs:
 - python -m bench.evaluate -m experiment=table1 hydra.sweep.dir=results/reference/table1
 status: complete
-episodes: 5500
-planned_episodes: 5500
-wall_time_s: 2671.7
+episodes: 6500
+planned_episodes: 6500
+wall_time_s: 2711.4
 checkpoints:
+  baselines/crowdnav_rl/checkpoints/dsrnn.pt: 2f1261cc829d1e89
+  baselines/crowdnav_rl/checkpoints/height.pt: ed34222404dd4ccf
   baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
   baselines/value_rl/checkpoints/lstm_rl.pt: fe204499c4050d84
   baselines/value_rl/checkpoints/rgl.pt: 210167d5cfb0589e
@@ -130,6 +132,26 @@ jobs:
     commits:
     - 47d26e347186
     errors: 0
+  planner=dsrnn:
+    episodes: 500
+    planned: 500
+    label: DS-RNN
+    config_hash: 173b29a6753b
+    suite:
+    - random_crowd
+    commits:
+    - bec1f99dd544
+    errors: 0
+  planner=height:
+    episodes: 500
+    planned: 500
+    label: HEIGHT
+    config_hash: 2a0c2b7c31e1
+    suite:
+    - random_crowd
+    commits:
+    - bec1f99dd544
+    errors: 0
 sessions:
 - started: '2026-12-17T19:45:35+00:00'
   commit: 47d26e347186
@@ -142,3 +164,14 @@ sessions:
     torch: 2.13.0+cpu
     numpy: 2.4.6
   wall_time_s: 2671.7
+- started: '2026-12-18T03:01:09+00:00'
+  commit: bec1f99dd544
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 39.7

@@ -1,0 +1,3 @@
+- planner=dsrnn
+- experiment=table1
+- run.progress=False

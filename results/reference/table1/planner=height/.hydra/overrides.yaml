@@ -1,0 +1,3 @@
+- planner=height
+- experiment=table1
+- run.progress=False
