@@ -136,6 +136,8 @@ PRESETS = {
         ('sicnav', {'label': 'sicnav (non-reactive lower level)', 'planner.robot_in_lower_level': False}, '711883f28ce2f44d'),
         ('sicnav_np', {}, 'db48fd9485326dad'),
         ('mpc_cvmm', {}, '5f7d222ced16418a'),
+        ('dsrnn', {}, '3d0fe027c87d4e65'),
+        ('height', {}, 'ecc31bfbccc62f35'),
     ]),
     'table1_baselines': ({'name': 'table1_baselines'}, [0], [
         ('sfm', {}, '62caa9c5e7b80d85'),
@@ -148,6 +150,8 @@ PRESETS = {
         ('sicnav', {'label': 'sicnav (non-reactive lower level)', 'planner.robot_in_lower_level': False}, '711883f28ce2f44d'),
         ('sicnav_np', {}, 'db48fd9485326dad'),
         ('mpc_cvmm', {}, '5f7d222ced16418a'),
+        ('dsrnn', {}, '3d0fe027c87d4e65'),
+        ('height', {}, 'ecc31bfbccc62f35'),
     ]),
     'table1_eth_ucy': ({'name': 'table1_eth_ucy', 'suite.name': 'eth_ucy'}, [0], [
         ('sogudiff', {'suite.mode': 'replay'}, '2b46d320440070fb'),
