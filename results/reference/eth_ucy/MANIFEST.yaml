@@ -3,10 +3,10 @@ title: Table I's planners on the 500 recorded-crowd episodes of ETH and UCY, rep
 command: python -m bench.release --only eth_ucy
 runs:
 - python -m bench.evaluate -m experiment=table1_eth_ucy hydra.sweep.dir=results/reference/eth_ucy
-status: partial
-episodes: 5745
+status: complete
+episodes: 11000
 planned_episodes: 11000
-wall_time_s: 3410.1
+wall_time_s: 9818.2
 checkpoints:
   baselines/crowdnav_rl/checkpoints/dsrnn.pt: 2b4f60b5c01477a8
   baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
@@ -141,7 +141,7 @@ jobs:
     - 687b0af43831
     errors: 0
   planner=sogudiff,suite.mode=orca_seeded:
-    episodes: 245
+    episodes: 500
     planned: 500
     label: sogudiff (neutral)
     config_hash: 0bdbe819a514
@@ -151,35 +151,105 @@ jobs:
     - 687b0af43831
     errors: 0
   planner=sfm,suite.mode=orca_seeded:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sfm
+    config_hash: b33057835512
+    suite:
+    - eth_ucy_orca
+    commits:
+    - 687b0af43831
+    errors: 0
   planner=orca,suite.mode=orca_seeded:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: orca
+    config_hash: 41916f2f80b0
+    suite:
+    - eth_ucy_orca
+    commits:
+    - 687b0af43831
+    errors: 0
   planner=cadrl,suite.mode=orca_seeded:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: cadrl
+    config_hash: 19eb7dcf67a7
+    suite:
+    - eth_ucy_orca
+    commits:
+    - 687b0af43831
+    errors: 0
   planner=lstm_rl,suite.mode=orca_seeded:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: lstm_rl
+    config_hash: 5d205bd4de80
+    suite:
+    - eth_ucy_orca
+    commits:
+    - 687b0af43831
+    errors: 0
   planner=sarl,suite.mode=orca_seeded:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sarl
+    config_hash: 4586e879206d
+    suite:
+    - eth_ucy_orca
+    commits:
+    - 687b0af43831
+    errors: 0
   planner=rgl,suite.mode=orca_seeded:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: rgl
+    config_hash: c600f29bf647
+    suite:
+    - eth_ucy_orca
+    commits:
+    - 687b0af43831
+    errors: 0
   planner=sicnav,suite.mode=orca_seeded:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sicnav
+    config_hash: 5c7c16035e35
+    suite:
+    - eth_ucy_orca
+    commits:
+    - 687b0af43831
+    errors: 0
   planner=sicnav_nonreactive,suite.mode=orca_seeded:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sicnav (non-reactive lower level)
+    config_hash: 566c7bc4877b
+    suite:
+    - eth_ucy_orca
+    commits:
+    - 687b0af43831
+    errors: 0
   planner=sicnav_np,suite.mode=orca_seeded:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sicnav_np
+    config_hash: efed42a99bd4
+    suite:
+    - eth_ucy_orca
+    commits:
+    - 687b0af43831
+    errors: 0
   planner=mpc_cvmm,suite.mode=orca_seeded:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: mpc_cvmm
+    config_hash: 0042fc46f0c9
+    suite:
+    - eth_ucy_orca
+    commits:
+    - 687b0af43831
+    errors: 0
 sessions:
 - started: '2026-12-18T00:07:12+00:00'
   commit: c175f687cf3a
@@ -205,3 +275,14 @@ sessions:
     numpy: 2.4.6
   wall_time_s: 1269.5
   failed: true
+- started: '2026-12-18T01:40:29+00:00'
+  commit: 687b0af43831
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 6408.1

@@ -4,9 +4,9 @@ command: python -m bench.release --only table2
 runs:
 - python -m bench.evaluate -m experiment=table2_single_axis suite=geometric hydra.sweep.dir=results/reference/table2
 status: partial
-episodes: 2981
+episodes: 3500
 planned_episodes: 8500
-wall_time_s: 2447.7
+wall_time_s: 10426.9
 checkpoints:
   baselines/crowdnav_rl/checkpoints/dsrnn.pt: 2b4f60b5c01477a8
   baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
@@ -71,7 +71,7 @@ jobs:
     - efdd1b6a5d98
     errors: 0
   planner.style={prox:0,pass:-1,yield:0,group:0},suite=geometric:
-    episodes: 481
+    episodes: 500
     planned: 500
     label: sogudiff (pass=-1)
     config_hash: 49b362941678
@@ -83,8 +83,15 @@ jobs:
     - c7537319e33b
     errors: 0
   planner.style={prox:0,pass:-0.5,yield:0,group:0},suite=geometric:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sogudiff (pass=-0.5)
+    config_hash: e60fe19462ac
+    suite:
+    - geometric
+    commits:
+    - c7537319e33b
+    errors: 0
   planner.style={prox:0,pass:0.5,yield:0,group:0},suite=geometric:
     episodes: 0
     planned: 500
@@ -127,4 +134,16 @@ sessions:
     torch: 2.13.0+cpu
     numpy: 2.4.6
   wall_time_s: 2447.7
+  failed: true
+- started: '2026-12-18T01:15:53+00:00'
+  commit: c7537319e33b
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 7979.2
   failed: true
