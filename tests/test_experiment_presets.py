@@ -165,6 +165,8 @@ PRESETS = {
         ('sicnav_nonreactive', {'suite.mode': 'replay'}, '711883f28ce2f44d'),
         ('sicnav_np', {'suite.mode': 'replay'}, 'db48fd9485326dad'),
         ('mpc_cvmm', {'suite.mode': 'replay'}, '5f7d222ced16418a'),
+        ('dsrnn', {'suite.mode': 'replay'}, '3d0fe027c87d4e65'),
+        ('height', {'suite.mode': 'replay'}, 'ecc31bfbccc62f35'),
         ('sogudiff', {'suite.mode': 'orca_seeded'}, '2b46d320440070fb'),
         ('sfm', {'suite.mode': 'orca_seeded'}, '62caa9c5e7b80d85'),
         ('orca', {'suite.mode': 'orca_seeded'}, '2a29978e81d1a9f0'),
@@ -176,6 +178,8 @@ PRESETS = {
         ('sicnav_nonreactive', {'suite.mode': 'orca_seeded'}, '711883f28ce2f44d'),
         ('sicnav_np', {'suite.mode': 'orca_seeded'}, 'db48fd9485326dad'),
         ('mpc_cvmm', {'suite.mode': 'orca_seeded'}, '5f7d222ced16418a'),
+        ('dsrnn', {'suite.mode': 'orca_seeded'}, '3d0fe027c87d4e65'),
+        ('height', {'suite.mode': 'orca_seeded'}, 'ecc31bfbccc62f35'),
     ]),
     'table2_single_axis': ({'name': 'table2_single_axis', 'suite.name': 'geometric_100'}, [0], [
         ('sogudiff', {'planner.style.prox': 0, 'planner.style.pass': 0, 'planner.style.yield': 0, 'planner.style.group': 0}, 'c4f67245e050db4b'),
