@@ -4,11 +4,12 @@ command: python -m bench.release --only eth_ucy
 runs:
 - python -m bench.evaluate -m experiment=table1_eth_ucy hydra.sweep.dir=results/reference/eth_ucy
 status: complete
-episodes: 11000
-planned_episodes: 11000
-wall_time_s: 9818.2
+episodes: 13000
+planned_episodes: 13000
+wall_time_s: 9887.8
 checkpoints:
-  baselines/crowdnav_rl/checkpoints/dsrnn.pt: 2b4f60b5c01477a8
+  baselines/crowdnav_rl/checkpoints/dsrnn.pt: 2f1261cc829d1e89
+  baselines/crowdnav_rl/checkpoints/height.pt: ed34222404dd4ccf
   baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
   baselines/value_rl/checkpoints/lstm_rl.pt: fe204499c4050d84
   baselines/value_rl/checkpoints/rgl.pt: 210167d5cfb0589e
@@ -140,6 +141,26 @@ jobs:
     commits:
     - 687b0af43831
     errors: 0
+  planner=dsrnn,suite.mode=replay:
+    episodes: 500
+    planned: 500
+    label: DS-RNN
+    config_hash: 173b29a6753b
+    suite:
+    - eth_ucy
+    commits:
+    - faa445f36e19
+    errors: 0
+  planner=height,suite.mode=replay:
+    episodes: 500
+    planned: 500
+    label: HEIGHT
+    config_hash: 2a0c2b7c31e1
+    suite:
+    - eth_ucy
+    commits:
+    - faa445f36e19
+    errors: 0
   planner=sogudiff,suite.mode=orca_seeded:
     episodes: 500
     planned: 500
@@ -250,6 +271,26 @@ jobs:
     commits:
     - 687b0af43831
     errors: 0
+  planner=dsrnn,suite.mode=orca_seeded:
+    episodes: 500
+    planned: 500
+    label: DS-RNN
+    config_hash: 173b29a6753b
+    suite:
+    - eth_ucy_orca
+    commits:
+    - faa445f36e19
+    errors: 0
+  planner=height,suite.mode=orca_seeded:
+    episodes: 500
+    planned: 500
+    label: HEIGHT
+    config_hash: 2a0c2b7c31e1
+    suite:
+    - eth_ucy_orca
+    commits:
+    - faa445f36e19
+    errors: 0
 sessions:
 - started: '2026-12-18T00:07:12+00:00'
   commit: c175f687cf3a
@@ -286,3 +327,14 @@ sessions:
     torch: 2.13.0+cpu
     numpy: 2.4.6
   wall_time_s: 6408.1
+- started: '2026-12-18T03:41:59+00:00'
+  commit: faa445f36e19
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 69.6

@@ -2,7 +2,7 @@ hydra:
   run:
     dir: results/${name}/single/${job_dirname:${hydra.job.override_dirname}}
   sweep:
-    dir: /work/rel_c/eth_ucy
+    dir: /work/main/results/reference/eth_ucy
     subdir: ${job_dirname:${hydra.job.override_dirname}}
   launcher:
     _target_: hydra._internal.core_plugins.basic_launcher.BasicLauncher
@@ -11,7 +11,7 @@ hydra:
     max_batch_size: null
     params:
       suite.mode: replay,orca_seeded
-      planner: sogudiff,sfm,orca,cadrl,lstm_rl,sarl,rgl,sicnav,sicnav_nonreactive,sicnav_np,mpc_cvmm
+      planner: sogudiff,sfm,orca,cadrl,lstm_rl,sarl,rgl,sicnav,sicnav_nonreactive,sicnav_np,mpc_cvmm,dsrnn,height
   help:
     app_name: ${hydra.job.name}
     header: '${hydra.help.app_name} is powered by Hydra.
@@ -114,7 +114,7 @@ hydra:
   output_subdir: .hydra
   overrides:
     hydra:
-    - hydra.sweep.dir=/work/rel_c/eth_ucy
+    - hydra.sweep.dir=/work/main/results/reference/eth_ucy
     - hydra.mode=MULTIRUN
     task:
     - suite.mode=orca_seeded
@@ -125,8 +125,8 @@ hydra:
     name: evaluate
     chdir: false
     override_dirname: planner=sicnav,suite.mode=orca_seeded
-    id: '18'
-    num: 18
+    id: '20'
+    num: 20
     config_name: evaluate
     env_set: {}
     env_copy: []
@@ -147,7 +147,7 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/wt_release2
+    cwd: /work/main
     config_sources:
     - path: hydra.conf
       schema: pkg
@@ -158,7 +158,7 @@ hydra:
     - path: ''
       schema: structured
       provider: schema
-    output_dir: /work/rel_c/eth_ucy/planner=sicnav,suite.mode=orca_seeded
+    output_dir: /work/main/results/reference/eth_ucy/planner=sicnav,suite.mode=orca_seeded
     choices:
       experiment: table1_eth_ucy
       suite: eth_ucy
