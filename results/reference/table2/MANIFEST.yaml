@@ -4,9 +4,9 @@ command: python -m bench.release --only table2
 runs:
 - python -m bench.evaluate -m experiment=table2_single_axis suite=geometric hydra.sweep.dir=results/reference/table2
 status: partial
-episodes: 3500
+episodes: 4000
 planned_episodes: 8500
-wall_time_s: 10426.9
+wall_time_s: 11288.2
 checkpoints:
   baselines/crowdnav_rl/checkpoints/dsrnn.pt: 2b4f60b5c01477a8
   baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
@@ -93,8 +93,15 @@ jobs:
     - c7537319e33b
     errors: 0
   planner.style={prox:0,pass:0.5,yield:0,group:0},suite=geometric:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sogudiff (pass=+0.5)
+    config_hash: 30b15acc555d
+    suite:
+    - geometric
+    commits:
+    - 687b0af43831
+    errors: 0
   planner.style={prox:0,pass:1,yield:0,group:0},suite=geometric:
     episodes: 0
     planned: 500
@@ -146,4 +153,16 @@ sessions:
     torch: 2.13.0+cpu
     numpy: 2.4.6
   wall_time_s: 7979.2
+  failed: true
+- started: '2026-12-18T03:41:36+00:00'
+  commit: 687b0af43831
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 861.3
   failed: true

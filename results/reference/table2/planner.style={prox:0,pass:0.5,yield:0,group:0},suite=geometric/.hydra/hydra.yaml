@@ -146,7 +146,7 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/wt_release
+    cwd: /work/wt_release2
     config_sources:
     - path: hydra.conf
       schema: pkg

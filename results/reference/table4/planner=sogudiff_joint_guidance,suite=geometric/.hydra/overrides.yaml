@@ -1,0 +1,4 @@
+- planner=sogudiff_joint_guidance
+- experiment=table4_ablations
+- suite=geometric
+- run.progress=False

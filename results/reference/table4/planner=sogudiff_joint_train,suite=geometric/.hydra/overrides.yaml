@@ -1,0 +1,4 @@
+- planner=sogudiff_joint_train
+- experiment=table4_ablations
+- suite=geometric
+- run.progress=False
