@@ -20,6 +20,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from bench.report import save_figure  # noqa: E402
 from envs.types import EpisodeLog  # noqa: E402
 from planners.base import STYLE_AXES  # noqa: E402
 
@@ -105,10 +106,7 @@ def compose_figure(root, out=None) -> list[Path]:
 
 
 def _save(fig, stem: Path) -> list[Path]:
-    stem.parent.mkdir(parents=True, exist_ok=True)
-    paths = [stem.with_suffix(".png"), stem.with_suffix(".pdf")]
-    for p in paths:
-        fig.savefig(p, dpi=130)
+    paths = save_figure(fig, stem, dpi=130)
     plt.close(fig)
     return paths
 

@@ -346,11 +346,14 @@ def _new_figure(size=(6.0, 4.5)):
     return fig
 
 
-def _save(fig, path) -> list[Path]:
+def save_figure(fig, path, dpi: int = 150) -> list[Path]:
+    """Write ``fig`` as ``<path>.png`` and ``<path>.pdf``; the PDF without its creation date, so that
+    rebuilding a page from the same rows rewrites byte-identical files (no spurious diffs in the
+    committed results)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     out = []
-    for ext, kw in ((".png", {"dpi": 150}), (".pdf", {})):
+    for ext, kw in ((".png", {"dpi": dpi}), (".pdf", {"metadata": {"CreationDate": None}})):
         target = path.with_suffix(ext)
         fig.savefig(target, bbox_inches="tight", **kw)
         out.append(target)
@@ -441,7 +444,7 @@ def pareto_plot(df: pd.DataFrame, path, x: str = "ttg", y: str = "psi", sweep_ke
     ax.grid(True, alpha=0.3)
     if k:
         ax.legend(fontsize=7, loc="best")
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def episode_log_path(row) -> Path:
@@ -503,7 +506,7 @@ def trajectory_distribution_plot(df: pd.DataFrame, path, suite: str, index: int,
     draw_trajectory_distribution(ax, logs, colors=colors, labels=names, scene=_scene_or_none(suite, index))
     category = str(rows["category"].iloc[0]) if "category" in rows and len(rows) else ""
     ax.set_title(f"{suite} #{index}" + (f" ({category})" if category else ""), fontsize=9)
-    return _save(fig, path)
+    return save_figure(fig, path)
 
 
 def _trajectory_scenes(df: pd.DataFrame, per_suite: int = 5) -> list[tuple[str, int]]:

@@ -138,6 +138,7 @@ PRESETS = {
         ('mpc_cvmm', {}, '5f7d222ced16418a'),
         ('dsrnn', {}, '3d0fe027c87d4e65'),
         ('height', {}, 'ecc31bfbccc62f35'),
+        ('navistar', {}, '86025b01616635b6'),
     ]),
     'table1_baselines': ({'name': 'table1_baselines'}, [0], [
         ('sfm', {}, '62caa9c5e7b80d85'),
@@ -152,6 +153,7 @@ PRESETS = {
         ('mpc_cvmm', {}, '5f7d222ced16418a'),
         ('dsrnn', {}, '3d0fe027c87d4e65'),
         ('height', {}, 'ecc31bfbccc62f35'),
+        ('navistar', {}, '86025b01616635b6'),
     ]),
     'table1_eth_ucy': ({'name': 'table1_eth_ucy', 'suite.name': 'eth_ucy'}, [0], [
         ('sogudiff', {'suite.mode': 'replay'}, '2b46d320440070fb'),
@@ -167,6 +169,7 @@ PRESETS = {
         ('mpc_cvmm', {'suite.mode': 'replay'}, '5f7d222ced16418a'),
         ('dsrnn', {'suite.mode': 'replay'}, '3d0fe027c87d4e65'),
         ('height', {'suite.mode': 'replay'}, 'ecc31bfbccc62f35'),
+        ('navistar', {'suite.mode': 'replay'}, '86025b01616635b6'),
         ('sogudiff', {'suite.mode': 'orca_seeded'}, '2b46d320440070fb'),
         ('sfm', {'suite.mode': 'orca_seeded'}, '62caa9c5e7b80d85'),
         ('orca', {'suite.mode': 'orca_seeded'}, '2a29978e81d1a9f0'),
@@ -180,6 +183,7 @@ PRESETS = {
         ('mpc_cvmm', {'suite.mode': 'orca_seeded'}, '5f7d222ced16418a'),
         ('dsrnn', {'suite.mode': 'orca_seeded'}, '3d0fe027c87d4e65'),
         ('height', {'suite.mode': 'orca_seeded'}, 'ecc31bfbccc62f35'),
+        ('navistar', {'suite.mode': 'orca_seeded'}, '86025b01616635b6'),
     ]),
     'table2_single_axis': ({'name': 'table2_single_axis', 'suite.name': 'geometric_100'}, [0], [
         ('sogudiff', {'planner.style.prox': 0, 'planner.style.pass': 0, 'planner.style.yield': 0, 'planner.style.group': 0}, 'c4f67245e050db4b'),

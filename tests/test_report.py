@@ -222,6 +222,14 @@ def test_pareto_plot_and_trajectory_plot(results, tmp_path):
     assert R.trajectory_distribution_plot(df, tmp_path / "u", "geometric", 5) == []
 
 
+def test_rebuilding_a_figure_rewrites_identical_files(results, tmp_path):
+    """The committed pages are rebuilt often: the same rows must give the same bytes (no creation date)."""
+    df = R.load_results(results)
+    first = [p.read_bytes() for p in R.pareto_plot(df, tmp_path / "a", suite="random_crowd", n_boot=N_BOOT)]
+    again = [p.read_bytes() for p in R.pareto_plot(df, tmp_path / "a", suite="random_crowd", n_boot=N_BOOT)]
+    assert first == again and b"CreationDate" not in first[1]
+
+
 def test_sweep_legend_names_a_curve_but_not_a_single_point():
     rows = pd.DataFrame({"planner_label": ["sogudiff (prox=-1)", "sogudiff"], "style_prox": [-1.0, 0.0]})
     assert R.sweep_label("sogudiff", rows, "style_prox") == "sogudiff (prox sweep)"

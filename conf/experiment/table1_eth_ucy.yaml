@@ -10,4 +10,4 @@ hydra:
   sweeper:
     params:
       suite.mode: replay,orca_seeded
-      planner: sogudiff,sfm,orca,cadrl,lstm_rl,sarl,rgl,sicnav,sicnav_nonreactive,sicnav_np,mpc_cvmm,dsrnn,height
+      planner: sogudiff,sfm,orca,cadrl,lstm_rl,sarl,rgl,sicnav,sicnav_nonreactive,sicnav_np,mpc_cvmm,dsrnn,height,navistar

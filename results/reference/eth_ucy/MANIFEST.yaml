@@ -4,12 +4,13 @@ command: python -m bench.release --only eth_ucy
 runs:
 - python -m bench.evaluate -m experiment=table1_eth_ucy hydra.sweep.dir=results/reference/eth_ucy
 status: complete
-episodes: 13000
-planned_episodes: 13000
-wall_time_s: 9887.8
+episodes: 14000
+planned_episodes: 14000
+wall_time_s: 9943.8
 checkpoints:
   baselines/crowdnav_rl/checkpoints/dsrnn.pt: 2f1261cc829d1e89
   baselines/crowdnav_rl/checkpoints/height.pt: ed34222404dd4ccf
+  baselines/crowdnav_rl/checkpoints/navistar.pt: e0b324945f698539
   baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
   baselines/value_rl/checkpoints/lstm_rl.pt: fe204499c4050d84
   baselines/value_rl/checkpoints/rgl.pt: 210167d5cfb0589e
@@ -161,6 +162,16 @@ jobs:
     commits:
     - faa445f36e19
     errors: 0
+  planner=navistar,suite.mode=replay:
+    episodes: 500
+    planned: 500
+    label: NaviSTAR
+    config_hash: c041f36e4602
+    suite:
+    - eth_ucy
+    commits:
+    - b2241eb9363b
+    errors: 0
   planner=sogudiff,suite.mode=orca_seeded:
     episodes: 500
     planned: 500
@@ -291,6 +302,16 @@ jobs:
     commits:
     - faa445f36e19
     errors: 0
+  planner=navistar,suite.mode=orca_seeded:
+    episodes: 500
+    planned: 500
+    label: NaviSTAR
+    config_hash: c041f36e4602
+    suite:
+    - eth_ucy_orca
+    commits:
+    - b2241eb9363b
+    errors: 0
 sessions:
 - started: '2026-12-18T00:07:12+00:00'
   commit: c175f687cf3a
@@ -338,3 +359,14 @@ sessions:
     torch: 2.13.0+cpu
     numpy: 2.4.6
   wall_time_s: 69.6
+- started: '2026-12-18T05:02:41+00:00'
+  commit: b2241eb9363b
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 56.0

@@ -4,12 +4,13 @@ command: python -m bench.release --only table1
 runs:
 - python -m bench.evaluate -m experiment=table1 hydra.sweep.dir=results/reference/table1
 status: complete
-episodes: 6500
-planned_episodes: 6500
-wall_time_s: 2711.4
+episodes: 7000
+planned_episodes: 7000
+wall_time_s: 2743.7
 checkpoints:
   baselines/crowdnav_rl/checkpoints/dsrnn.pt: 2f1261cc829d1e89
   baselines/crowdnav_rl/checkpoints/height.pt: ed34222404dd4ccf
+  baselines/crowdnav_rl/checkpoints/navistar.pt: e0b324945f698539
   baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
   baselines/value_rl/checkpoints/lstm_rl.pt: fe204499c4050d84
   baselines/value_rl/checkpoints/rgl.pt: 210167d5cfb0589e
@@ -152,6 +153,16 @@ jobs:
     commits:
     - bec1f99dd544
     errors: 0
+  planner=navistar:
+    episodes: 500
+    planned: 500
+    label: NaviSTAR
+    config_hash: c041f36e4602
+    suite:
+    - random_crowd
+    commits:
+    - b2241eb9363b
+    errors: 0
 sessions:
 - started: '2026-12-17T19:45:35+00:00'
   commit: 47d26e347186
@@ -175,3 +186,14 @@ sessions:
     torch: 2.13.0+cpu
     numpy: 2.4.6
   wall_time_s: 39.7
+- started: '2026-12-18T05:01:49+00:00'
+  commit: b2241eb9363b
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 32.3

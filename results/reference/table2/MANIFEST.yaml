@@ -4,7 +4,7 @@ command: python -m bench.release --only table2
 runs:
 - python -m bench.evaluate -m experiment=table2_single_axis suite=geometric hydra.sweep.dir=results/reference/table2
 status: partial
-episodes: 4000
+episodes: 4921
 planned_episodes: 8500
 wall_time_s: 11288.2
 checkpoints:
@@ -103,11 +103,25 @@ jobs:
     - 687b0af43831
     errors: 0
   planner.style={prox:0,pass:1,yield:0,group:0},suite=geometric:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sogudiff (pass=+1)
+    config_hash: 6ea5ed000fbc
+    suite:
+    - geometric
+    commits:
+    - 687b0af43831
+    errors: 0
   planner.style={prox:0,pass:0,yield:-1,group:0},suite=geometric:
-    episodes: 0
+    episodes: 421
     planned: 500
+    label: sogudiff (yield=-1)
+    config_hash: 6c08e56a270b
+    suite:
+    - geometric
+    commits:
+    - 687b0af43831
+    errors: 0
   planner.style={prox:0,pass:0,yield:-0.5,group:0},suite=geometric:
     episodes: 0
     planned: 500

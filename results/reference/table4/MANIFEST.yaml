@@ -4,7 +4,7 @@ command: python -m bench.release --only table4
 runs:
 - python -m bench.evaluate -m experiment=table4_ablations suite=geometric hydra.sweep.dir=results/reference/table4
 status: partial
-episodes: 1031
+episodes: 2151
 planned_episodes: 5000
 wall_time_s: 861.2
 checkpoints:
@@ -39,7 +39,7 @@ jobs:
     - 687b0af43831
     errors: 0
   planner=sogudiff_joint_train_per_axis,suite=geometric:
-    episodes: 31
+    episodes: 500
     planned: 500
     label: sogudiff joint-train (group=+1, per-axis guidance)
     config_hash: 080e995944da
@@ -49,11 +49,25 @@ jobs:
     - 687b0af43831
     errors: 0
   planner=sogudiff_yield_w1,suite=geometric:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sogudiff (yield=+1, sum w=1)
+    config_hash: d4e8e976e943
+    suite:
+    - geometric
+    commits:
+    - 687b0af43831
+    errors: 0
   planner=sogudiff_yield_w3,suite=geometric:
-    episodes: 0
+    episodes: 151
     planned: 500
+    label: sogudiff (yield=+1, sum w=3)
+    config_hash: ff6195cfdbc6
+    suite:
+    - geometric
+    commits:
+    - 687b0af43831
+    errors: 0
   planner=sogudiff_yield_w10,suite=geometric:
     episodes: 0
     planned: 500

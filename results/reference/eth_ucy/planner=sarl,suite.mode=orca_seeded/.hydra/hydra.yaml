@@ -11,7 +11,7 @@ hydra:
     max_batch_size: null
     params:
       suite.mode: replay,orca_seeded
-      planner: sogudiff,sfm,orca,cadrl,lstm_rl,sarl,rgl,sicnav,sicnav_nonreactive,sicnav_np,mpc_cvmm,dsrnn,height
+      planner: sogudiff,sfm,orca,cadrl,lstm_rl,sarl,rgl,sicnav,sicnav_nonreactive,sicnav_np,mpc_cvmm,dsrnn,height,navistar
   help:
     app_name: ${hydra.job.name}
     header: '${hydra.help.app_name} is powered by Hydra.
@@ -125,8 +125,8 @@ hydra:
     name: evaluate
     chdir: false
     override_dirname: planner=sarl,suite.mode=orca_seeded
-    id: '18'
-    num: 18
+    id: '19'
+    num: 19
     config_name: evaluate
     env_set: {}
     env_copy: []

@@ -1,0 +1,4 @@
+- suite.mode=orca_seeded
+- planner=navistar
+- experiment=table1_eth_ucy
+- run.progress=False

@@ -1,0 +1,3 @@
+- planner=navistar
+- experiment=table1
+- run.progress=False
