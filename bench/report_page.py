@@ -519,8 +519,28 @@ def write_page(df: pd.DataFrame, tables: dict, figures: dict, out, root, referen
             + f'<script>{SORT_JS}</script></body></html>\n')
     path = out / PAGE_NAME
     path.write_text(page, encoding="utf-8")
+    counts["pruned"] = prune_media(out, page)
     timings["total_s"] = time.perf_counter() - t0
     return path, {"timings": timings, "images": counts}
+
+
+def prune_media(out: Path, page: str) -> int:
+    """Delete the images under ``out/episodes`` and ``out/scenes`` that ``page`` does not show; returns their
+    number.  Which episodes a page shows depends on its rows, so a page rebuilt after rows were added would
+    otherwise leave the images of the episodes it no longer shows beside it (and in a committed results set)."""
+    shown = set(re.findall(r'(?:src|href)="([^"]+)"', page))
+    pruned = 0
+    for folder in (out / "episodes", out / "scenes"):
+        if not folder.is_dir():
+            continue
+        for f in sorted(folder.rglob("*")):
+            if f.suffix in (".png", ".gif") and html.escape(_rel(f, out), quote=True) not in shown:
+                f.unlink()
+                pruned += 1
+        for d in sorted((d for d in folder.rglob("*") if d.is_dir()), reverse=True):
+            if not any(d.iterdir()):
+                d.rmdir()
+    return pruned
 
 
 # --- looking at it -----------------------------------------------------------------------------

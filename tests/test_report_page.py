@@ -216,6 +216,19 @@ def test_a_rebuild_reuses_the_images_of_unchanged_logs(sweep):
     assert changed == [shown]
 
 
+def test_a_rebuild_removes_the_images_it_no_longer_shows(sweep):
+    build(sweep)
+    episodes = sweep / "report" / "episodes"
+    shown = sorted(p for p in episodes.rglob("*") if p.suffix in (".png", ".gif"))
+    stale = [episodes / "orca_000000" / "geometric_99_0.gif", episodes / shown[0].parent.name / "old_1_0.png"]
+    for p in stale:
+        p.parent.mkdir(parents=True, exist_ok=True)
+        p.write_bytes(b"GIF89a")
+    build(sweep)
+    assert sorted(p for p in episodes.rglob("*") if p.suffix in (".png", ".gif")) == shown
+    assert not (episodes / "orca_000000").exists() and (episodes / "failures.csv").is_file()
+
+
 def test_paired_comparisons_and_provenance_on_the_page(built):
     sweep, page, parsed = built
     paired = parsed.tables["table-paired"]
