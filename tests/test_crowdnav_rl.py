@@ -287,7 +287,7 @@ def test_training_rejects_bad_keys(tmp_path):
         train(cfg)
 
 
-@pytest.mark.parametrize("name", ["dsrnn", "height"])
+@pytest.mark.parametrize("name", ["dsrnn", "height", "navistar"])
 def test_shipped_checkpoint_runs_two_evaluation_episodes(tmp_path, name):
     import subprocess
     import sys

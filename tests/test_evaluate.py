@@ -196,7 +196,7 @@ def test_smoke_experiment_runs_every_planner(tmp_path):
     out = _run_cli(["-m", "experiment=smoke", "suite.stop=1", f"hydra.sweep.dir={sweep}"], tmp_path)
     assert out.returncode == 0, out.stderr[-3000:]
     df = pd.concat([pd.read_parquet(f) for f in sweep.rglob("episodes.parquet")])
-    assert len(df) == 14 and (df["outcome"] != "error").all()
+    assert len(df) == 16 and (df["outcome"] != "error").all()
 
 
 def test_skip_final_collection_freezes_at_exit_and_keeps_flushing(tmp_path):

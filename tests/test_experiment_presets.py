@@ -122,6 +122,8 @@ PRESETS = {
         ('sicnav_np', {}, 'db48fd9485326dad'),
         ('mpc_cvmm', {}, '5f7d222ced16418a'),
         ('dsrnn', {}, '3d0fe027c87d4e65'),
+        ('height', {}, 'ecc31bfbccc62f35'),
+        ('navistar', {}, '86025b01616635b6'),
         ('straight', {}, '4811eeb5a947d0b0'),
     ]),
     'table1': ({'name': 'table1'}, [0], [

@@ -11,4 +11,4 @@ run:
 hydra:
   sweeper:
     params:
-      planner: sogudiff,sogudiff_expert,sfm,orca,cadrl,lstm_rl,sarl,rgl,sicnav,sicnav_nonreactive,sicnav_np,mpc_cvmm,dsrnn,straight
+      planner: sogudiff,sogudiff_expert,sfm,orca,cadrl,lstm_rl,sarl,rgl,sicnav,sicnav_nonreactive,sicnav_np,mpc_cvmm,dsrnn,height,navistar,straight
