@@ -4,7 +4,7 @@ command: python -m bench.release --only table2
 runs:
 - python -m bench.evaluate -m experiment=table2_single_axis suite=geometric hydra.sweep.dir=results/reference/table2
 status: partial
-episodes: 4921
+episodes: 7027
 planned_episodes: 8500
 wall_time_s: 11288.2
 checkpoints:
@@ -113,7 +113,7 @@ jobs:
     - 687b0af43831
     errors: 0
   planner.style={prox:0,pass:0,yield:-1,group:0},suite=geometric:
-    episodes: 421
+    episodes: 500
     planned: 500
     label: sogudiff (yield=-1)
     config_hash: 6c08e56a270b
@@ -123,20 +123,55 @@ jobs:
     - 687b0af43831
     errors: 0
   planner.style={prox:0,pass:0,yield:-0.5,group:0},suite=geometric:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sogudiff (yield=-0.5)
+    config_hash: e31617ca3aa5
+    suite:
+    - geometric
+    commits:
+    - 687b0af43831
+    errors: 0
   planner.style={prox:0,pass:0,yield:0.5,group:0},suite=geometric:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sogudiff (yield=+0.5)
+    config_hash: a13cb294c2ad
+    suite:
+    - geometric
+    commits:
+    - 687b0af43831
+    errors: 0
   planner.style={prox:0,pass:0,yield:1,group:0},suite=geometric:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sogudiff (yield=+1)
+    config_hash: b99db8cba17e
+    suite:
+    - geometric
+    commits:
+    - 687b0af43831
+    errors: 0
   planner.style={prox:0,pass:0,yield:0,group:-1},suite=geometric:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sogudiff (group=-1)
+    config_hash: b337e6b74487
+    suite:
+    - geometric
+    commits:
+    - 687b0af43831
+    errors: 0
   planner.style={prox:0,pass:0,yield:0,group:-0.5},suite=geometric:
-    episodes: 0
+    episodes: 27
     planned: 500
+    label: sogudiff (group=-0.5)
+    config_hash: ef0728cb9b8d
+    suite:
+    - geometric
+    commits:
+    - 687b0af43831
+    errors: 0
   planner.style={prox:0,pass:0,yield:0,group:0.5},suite=geometric:
     episodes: 0
     planned: 500

@@ -4,7 +4,7 @@ command: python -m bench.release --only table4
 runs:
 - python -m bench.evaluate -m experiment=table4_ablations suite=geometric hydra.sweep.dir=results/reference/table4
 status: partial
-episodes: 2151
+episodes: 3834
 planned_episodes: 5000
 wall_time_s: 861.2
 checkpoints:
@@ -59,7 +59,7 @@ jobs:
     - 687b0af43831
     errors: 0
   planner=sogudiff_yield_w3,suite=geometric:
-    episodes: 151
+    episodes: 500
     planned: 500
     label: sogudiff (yield=+1, sum w=3)
     config_hash: ff6195cfdbc6
@@ -69,14 +69,35 @@ jobs:
     - 687b0af43831
     errors: 0
   planner=sogudiff_yield_w10,suite=geometric:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sogudiff (yield=+1, sum w=10)
+    config_hash: 3f2b527f1f28
+    suite:
+    - geometric
+    commits:
+    - 687b0af43831
+    errors: 0
   planner=sogudiff_expert_prox_m1,suite=geometric:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sogudiff_expert (prox=-1)
+    config_hash: 71a4e082c203
+    suite:
+    - geometric
+    commits:
+    - 687b0af43831
+    errors: 0
   planner=sogudiff_expert_pass_m1,suite=geometric:
-    episodes: 0
+    episodes: 334
     planned: 500
+    label: sogudiff_expert (pass=-1)
+    config_hash: cb698cb488dc
+    suite:
+    - geometric
+    commits:
+    - 687b0af43831
+    errors: 0
   planner=sogudiff_expert_group_p1,suite=geometric:
     episodes: 0
     planned: 500

@@ -1,0 +1,4 @@
+- planner=sogudiff_yield_w10
+- experiment=table4_ablations
+- suite=geometric
+- run.progress=False
