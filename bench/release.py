@@ -26,6 +26,7 @@ import os
 import platform
 import subprocess
 import sys
+import threading
 import time
 from dataclasses import dataclass, field
 from datetime import datetime, timezone
@@ -37,6 +38,11 @@ import yaml
 REPO_ROOT = Path(__file__).resolve().parent.parent
 CONF_DIR = REPO_ROOT / "conf"
 MANIFEST = "MANIFEST.yaml"
+#: A running release's record of its session in an artefact's folder, rewritten every ``SESSION_PERIOD_S``: a
+#: release killed before it can write its manifest still leaves its wall time, which the next manifest write
+#: folds in as a stopped session.
+SESSION_RECORD = "SESSION.yaml"
+SESSION_PERIOD_S = 60.0
 #: The bench.report tables an artefact's section of docs/results.md can show.
 ARTEFACT_TABLES = ("comparison", "style", "category")
 #: Episodes shown per row on a canonical artefact's results page (their GIFs are committed with it).
@@ -174,6 +180,24 @@ def stored_rows(job_dir: Path) -> int:
     return 0 if rows is None else len(rows)
 
 
+def stored_episodes(artefact: Artefact, root: Path) -> int:
+    """Episodes of an artefact stored in its folder against the expanded plan (a job's surplus rows do not count
+    for another job)."""
+    return progress(artefact, root)[0]
+
+
+def progress(artefact: Artefact, root: Path) -> tuple[int, int]:
+    """(stored, planned) episodes of an artefact, counted from its folder against the expanded plan, whether or
+    not a release is writing it."""
+    stored = planned = 0
+    for run in artefact.runs:
+        for job in planned_jobs(run):
+            folder = root / artefact.name / run.dir / job.dir if run.dir else root / artefact.name / job.dir
+            stored += min(stored_rows(folder), job.episodes)
+            planned += job.episodes
+    return stored, planned
+
+
 # --- running ------------------------------------------------------------------------------------
 def evaluator_command(run: Run, sweep_dir: Path) -> list[str]:
     return [sys.executable, "-m", "bench.evaluate", "-m", *run.overrides, f"hydra.sweep.dir={sweep_dir}",
@@ -229,6 +253,67 @@ def _alive(pid: int) -> bool:
         return True
 
 
+class SessionRecord:
+    """A release session on one artefact, kept on disk while it runs (``<artefact>/SESSION.yaml``, rewritten every
+    ``period`` seconds by a background thread): when the release is killed without the chance to write its
+    manifest, the next manifest write finds the record of a process that no longer runs and keeps its session
+    (marked stopped) with the time it had run.  ``session()`` is the finished session's entry."""
+
+    def __init__(self, folder: Path, episodes_before: int, period: float = SESSION_PERIOD_S):
+        from bench.evaluate import git_commit
+
+        self.path = Path(folder) / SESSION_RECORD
+        self.period = period
+        self.t0 = time.monotonic()
+        self.entry = {"started": datetime.now(timezone.utc).isoformat(timespec="seconds"), "commit": git_commit(),
+                      "machine": machine(), "episodes_before": episodes_before, "pid": os.getpid(),
+                      "host": platform.node()}
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._beat, daemon=True)
+
+    def _write(self) -> None:
+        entry = dict(self.entry, wall_time_s=round(time.monotonic() - self.t0, 1))
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = self.path.with_suffix(".tmp")
+        tmp.write_text(yaml.safe_dump(entry, sort_keys=False))
+        os.replace(tmp, self.path)
+
+    def _beat(self) -> None:
+        while not self._stop.wait(self.period):
+            self._write()
+
+    def __enter__(self):
+        self._write()
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc):
+        self._stop.set()
+        self._thread.join()
+        self.path.unlink(missing_ok=True)
+
+    def session(self, failed: bool) -> dict:
+        entry = {k: v for k, v in self.entry.items() if k not in ("pid", "host")}
+        entry["wall_time_s"] = round(time.monotonic() - self.t0, 1)
+        if failed:
+            entry["failed"] = True
+        return entry
+
+
+def stale_session(folder: Path) -> Optional[dict]:
+    """The session record a killed release left in ``folder`` (its process no longer runs), marked stopped;
+    None when there is none or its release still runs."""
+    path = Path(folder) / SESSION_RECORD
+    try:
+        entry = yaml.safe_load(path.read_text()) or {}
+    except (OSError, yaml.YAMLError):
+        return None
+    pid, host = entry.pop("pid", None), entry.pop("host", None)
+    if host == platform.node() and isinstance(pid, int) and (pid == os.getpid() or _alive(pid)):
+        return None
+    return dict(entry, failed=True, stopped="killed before writing its manifest; time up to its last record")
+
+
 def run_artefact(artefact: Artefact, root: Path, log=print) -> None:
     """Run (or resume) every multirun of one artefact.  A failing run is reported and the next one still runs
     (its stored episodes are kept); the failure is raised at the end."""
@@ -270,13 +355,15 @@ def write_manifest(artefact: Artefact, root: Path, repo: Path, jobs: dict[str, l
                    session: Optional[dict] = None) -> dict:
     """Write ``<root>/<artefact>/MANIFEST.yaml``: the commands, the plan against the stored rows (per job and in
     all), the checkpoint hashes, and every release session that worked on it (machine, wall time, date) —
-    sessions accumulate across reruns."""
+    sessions accumulate across reruns.  A session entry that carries ``episodes_before`` (the stored count when it
+    began) is given ``episodes_added``; the record a killed release left (:func:`stale_session`) is kept as a
+    stopped session."""
     folder = root / artefact.name
     path = folder / MANIFEST
     old = yaml.safe_load(path.read_text()) if path.exists() else {}
     sessions = list((old or {}).get("sessions", []))
-    if session is not None:
-        sessions.append(session)
+    stale = stale_session(folder)
+    new = [s for s in (stale, session) if s is not None]
     job_entries, planned_total, stored_total = {}, 0, 0
     for run in artefact.runs:
         for job in jobs[run.dir]:
@@ -285,6 +372,11 @@ def write_manifest(artefact: Artefact, root: Path, repo: Path, jobs: dict[str, l
             job_entries[rel] = entry
             planned_total += job.episodes
             stored_total += min(entry["episodes"], job.episodes)
+    for s in new:
+        s = dict(s)
+        if "episodes_before" in s:
+            s["episodes_added"] = max(0, stored_total - int(s.pop("episodes_before")))
+        sessions.append(s)
     manifest = {
         "artefact": artefact.name,
         "title": artefact.title,
@@ -307,6 +399,8 @@ def write_manifest(artefact: Artefact, root: Path, repo: Path, jobs: dict[str, l
     tmp = path.with_suffix(".tmp")
     tmp.write_text(yaml.safe_dump(manifest, sort_keys=False, width=120))
     os.replace(tmp, path)
+    if stale is not None:
+        (folder / SESSION_RECORD).unlink(missing_ok=True)
     return manifest
 
 
@@ -365,20 +459,17 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     failures = []
     with ReleaseLock(root):
         for artefact in artefacts:
-            started = datetime.now(timezone.utc).isoformat(timespec="seconds")
-            t0, failed = time.monotonic(), False
-            try:
-                run_artefact(artefact, root)
-            except RuntimeError as exc:  # a job failed or was stopped: its stored rows stay and count
-                failures.append(str(exc))
-                failed = True
-            from bench.evaluate import git_commit
-
-            session = {"started": started, "commit": git_commit(), "machine": machine(),
-                       "wall_time_s": round(time.monotonic() - t0, 1)}
-            if failed:
-                session["failed"] = True
-            _finish_artefact(artefact, root, repo, jobs[artefact.name], session)
+            folder = root / artefact.name
+            if stale_session(folder) is not None:  # a killed release's time goes into the manifest first
+                write_manifest(artefact, root, repo, jobs[artefact.name])
+            failed = False
+            with SessionRecord(folder, stored_episodes(artefact, root)) as record:
+                try:
+                    run_artefact(artefact, root)
+                except RuntimeError as exc:  # a job failed or was stopped: its stored rows stay and count
+                    failures.append(str(exc))
+                    failed = True
+            _finish_artefact(artefact, root, repo, jobs[artefact.name], record.session(failed))
         _write_pages(plan, root, args)
     for f in failures:
         print(f"error: {f}", file=sys.stderr)

@@ -15,7 +15,7 @@ from pathlib import Path
 import pandas as pd
 
 from bench import report
-from bench.release import MANIFEST, Artefact, read_manifest
+from bench.release import MANIFEST, Artefact, progress, read_manifest
 
 def pooled_frame(artefact: Artefact, root: Path) -> pd.DataFrame:
     """The artefact's rows and those of the artefacts it pools with (rows of one config counted once)."""
@@ -53,18 +53,14 @@ def _minutes(seconds) -> str:
     return f"{float(seconds) / 60:.0f} min" if seconds else "not recorded"
 
 
-def progress(artefact: Artefact, root: Path) -> tuple[int, int]:
-    """(stored, planned) episodes of an artefact, counted from its folder against the expanded plan (a job's
-    surplus rows do not count for another job), whether or not a release is writing it."""
-    from bench.release import planned_jobs, stored_rows
-
-    stored = planned = 0
-    for run in artefact.runs:
-        for job in planned_jobs(run):
-            folder = root / artefact.name / run.dir / job.dir if run.dir else root / artefact.name / job.dir
-            stored += min(stored_rows(folder), job.episodes)
-            planned += job.episodes
-    return stored, planned
+def release_time(manifest: dict) -> str:
+    """The release time a manifest records, as "at least" where its sessions do not account for every stored
+    episode (sessions from before each one recorded the episodes it added, or releases killed before they kept
+    any record): the recorded time is then a lower bound."""
+    text = _minutes(manifest.get("wall_time_s"))
+    added = [s.get("episodes_added") for s in manifest.get("sessions", [])]
+    covered = all(a is not None for a in added) and sum(added) >= int(manifest.get("episodes") or 0)
+    return text if covered or text == "not recorded" else f"at least {text}"
 
 
 def status_text(stored: int, planned: int) -> str:
@@ -84,7 +80,7 @@ def artefact_section(artefact: Artefact, root: Path, docs_dir: Path, counts: tup
     status = status_text(stored, planned)
     where = (f"; [manifest]({_rel(folder / MANIFEST, docs_dir)}) (commands, commits, checkpoint hashes, rows per "
              f"job)" if manifest else "")
-    spent = (f"{_minutes(manifest.get('wall_time_s'))} of release time on {_machines(manifest)}" if manifest
+    spent = (f"{release_time(manifest)} of release time on {_machines(manifest)}" if manifest
              else "no release session has finished this artefact yet")
     lines.append(f"{stored:,} of {planned:,} planned episodes stored (**{status}**); {spent}{where}.")
     if status != "complete":
@@ -159,14 +155,16 @@ def write_results_page(artefacts: list[Artefact], root: Path, path: Path, n_boot
             f"under `{_rel(root, Path.cwd())}/`; do not edit by hand. Cells: mean [95 % scene-bootstrap CI]; "
             "SR/TR/CR/ER in percent of all episodes (an episode whose planner raised is a failure), TTG and PL "
             "over successes, the other metrics over the episodes without an error. Metric definitions: "
-            "[metrics.md](metrics.md); how to read the tables: [results-notes.md](results-notes.md).", "",
+            "[metrics.md](metrics.md); how to read the tables: [results-notes.md](results-notes.md). Release time: "
+            "the wall time of the release sessions each manifest records; \"at least\" where those sessions do not "
+            "account for every stored episode (sessions that kept no record of the episodes they added).", "",
             "| artefact | status | episodes | release time |", "|:---|:---|---:|---:|"]
     sections = []
     for a in artefacts:
         manifest = read_manifest(root / a.name) or {}
         counts = progress(a, root)
         head.append(f"| {a.name} | {status_text(*counts)} | {counts[0]:,} / {counts[1]:,} | "
-                    f"{_minutes(manifest.get('wall_time_s'))} |")
+                    f"{release_time(manifest)} |")
         sections.append(artefact_section(a, root, docs_dir, counts, n_boot=n_boot))
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("\n".join(head) + "\n\n" + "\n".join(sections))

@@ -3,7 +3,10 @@ manifest and results page state what is stored against what is planned."""
 
 from __future__ import annotations
 
+import os
+import platform
 import textwrap
+import time
 
 import pytest
 import yaml
@@ -190,3 +193,55 @@ def test_a_stopped_session_is_recorded_with_its_time_and_later_rewrites_keep_wor
     rewritten = release.write_manifest(artefact, root, release.REPO_ROOT, jobs, session)
     assert rewritten["wall_time_s"] == round(manifest["wall_time_s"] + 2.5, 1)
     assert rewritten["sessions"][-1]["failed"] is True
+
+
+def test_a_killed_release_leaves_its_session_and_the_page_says_when_time_is_a_lower_bound(tmp_path):
+    """A release killed without writing its manifest leaves its session record; the next manifest write keeps it as
+    a stopped session with its time, and the page shows the recorded time as a lower bound while sessions do not
+    account for every stored episode."""
+    plan = _plan(tmp_path, """
+        artefacts:
+          tiny:
+            runs:
+              - overrides: [planner=straight, suite=random_crowd, suite.stop=2]
+    """)
+    root = tmp_path / "ref"
+    assert release.main(["--plan", str(plan), "--root", str(root), "--docs", ""]) == 0
+    folder = root / "tiny"
+    manifest = yaml.safe_load((folder / "MANIFEST.yaml").read_text())
+    assert manifest["sessions"][0]["episodes_added"] == 2 and not (folder / release.SESSION_RECORD).exists()
+    from bench.release_docs import release_time
+
+    assert not release_time(manifest).startswith("at least")
+    # a record left by a process that no longer runs (pid 0 is never a release's)
+    record = {"started": "2026-12-18T00:00:00+00:00", "commit": "abc", "episodes_before": 0, "pid": 0,
+              "host": "elsewhere", "wall_time_s": 600.0}
+    (folder / release.SESSION_RECORD).write_text(yaml.safe_dump(record))
+    artefact = release.load_plan(plan)[0]
+    jobs = {r.dir: release.planned_jobs(r) for r in artefact.runs}
+    rewritten = release.write_manifest(artefact, root, release.REPO_ROOT, jobs)
+    stopped = rewritten["sessions"][-1]
+    assert stopped["failed"] is True and stopped["wall_time_s"] == 600.0 and stopped["episodes_added"] == 2
+    assert "pid" not in stopped and rewritten["wall_time_s"] >= 600.0
+    assert not (folder / release.SESSION_RECORD).exists()
+    # the record of a live release on this machine is left alone
+    live = dict(record, pid=os.getpid(), host=platform.node())
+    assert release.stale_session(folder) is None
+    (folder / release.SESSION_RECORD).write_text(yaml.safe_dump(live))
+    assert release.stale_session(folder) is None
+    # sessions that recorded no episode counts make the time a lower bound
+    old = {"episodes": 2, "wall_time_s": 60.0, "sessions": [{"wall_time_s": 60.0}]}
+    assert release_time(old) == "at least 1 min"
+    assert release_time({"episodes": 0, "sessions": []}) == "not recorded"
+
+
+def test_the_session_record_is_rewritten_while_a_release_runs(tmp_path):
+    record = release.SessionRecord(tmp_path, episodes_before=3, period=0.05)
+    with record:
+        first = yaml.safe_load((tmp_path / release.SESSION_RECORD).read_text())
+        time.sleep(0.5)
+        later = yaml.safe_load((tmp_path / release.SESSION_RECORD).read_text())
+        assert first["episodes_before"] == 3 and later["wall_time_s"] > first["wall_time_s"]
+    assert not (tmp_path / release.SESSION_RECORD).exists()
+    session = record.session(failed=True)
+    assert session["failed"] is True and "pid" not in session and session["episodes_before"] == 3

@@ -3,10 +3,10 @@ title: 'Table II: each style axis at -1, -0.5, +0.5, +1 and neutral on the 500 g
 command: python -m bench.release --only table2
 runs:
 - python -m bench.evaluate -m experiment=table2_single_axis suite=geometric hydra.sweep.dir=results/reference/table2
-status: partial
-episodes: 7027
+status: complete
+episodes: 8500
 planned_episodes: 8500
-wall_time_s: 11288.2
+wall_time_s: 20854.3
 checkpoints:
   baselines/crowdnav_rl/checkpoints/dsrnn.pt: 2b4f60b5c01477a8
   baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
@@ -163,7 +163,7 @@ jobs:
     - 687b0af43831
     errors: 0
   planner.style={prox:0,pass:0,yield:0,group:-0.5},suite=geometric:
-    episodes: 27
+    episodes: 500
     planned: 500
     label: sogudiff (group=-0.5)
     config_hash: ef0728cb9b8d
@@ -173,11 +173,25 @@ jobs:
     - 687b0af43831
     errors: 0
   planner.style={prox:0,pass:0,yield:0,group:0.5},suite=geometric:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sogudiff (group=+0.5)
+    config_hash: d91d3a80aba9
+    suite:
+    - geometric
+    commits:
+    - 687b0af43831
+    errors: 0
   planner.style={prox:0,pass:0,yield:0,group:1},suite=geometric:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sogudiff (group=+1)
+    config_hash: 75bcd6b0e036
+    suite:
+    - geometric
+    commits:
+    - 687b0af43831
+    errors: 0
 sessions:
 - started: '2026-12-18T00:02:05+00:00'
   commit: c175f687cf3a
@@ -215,3 +229,14 @@ sessions:
     numpy: 2.4.6
   wall_time_s: 861.3
   failed: true
+- started: '2026-12-18T04:14:27+00:00'
+  commit: 687b0af43831
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 9566.1

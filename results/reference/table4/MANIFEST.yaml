@@ -3,10 +3,10 @@ title: 'Table IV: guidance, training and projection ablations on the 500 geometr
 command: python -m bench.release --only table4
 runs:
 - python -m bench.evaluate -m experiment=table4_ablations suite=geometric hydra.sweep.dir=results/reference/table4
-status: partial
-episodes: 3834
+status: complete
+episodes: 5000
 planned_episodes: 5000
-wall_time_s: 861.2
+wall_time_s: 1719.3
 checkpoints:
   baselines/crowdnav_rl/checkpoints/dsrnn.pt: 2b4f60b5c01477a8
   baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
@@ -89,7 +89,7 @@ jobs:
     - 687b0af43831
     errors: 0
   planner=sogudiff_expert_pass_m1,suite=geometric:
-    episodes: 334
+    episodes: 500
     planned: 500
     label: sogudiff_expert (pass=-1)
     config_hash: cb698cb488dc
@@ -99,11 +99,25 @@ jobs:
     - 687b0af43831
     errors: 0
   planner=sogudiff_expert_group_p1,suite=geometric:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sogudiff_expert (group=+1)
+    config_hash: cc18aa038923
+    suite:
+    - geometric
+    commits:
+    - 687b0af43831
+    errors: 0
   planner=sogudiff_no_projection,suite=geometric:
-    episodes: 0
+    episodes: 500
     planned: 500
+    label: sogudiff (neutral, no projection)
+    config_hash: 40d5f18553db
+    suite:
+    - geometric
+    commits:
+    - 687b0af43831
+    errors: 0
 sessions:
 - started: '2026-12-18T03:41:36+00:00'
   commit: 687b0af43831
@@ -117,3 +131,14 @@ sessions:
     numpy: 2.4.6
   wall_time_s: 861.2
   failed: true
+- started: '2026-12-18T07:16:49+00:00'
+  commit: 687b0af43831
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 858.1

@@ -1,0 +1,4 @@
+- planner.style={prox:0,pass:0,yield:0,group:0.5}
+- experiment=table2_single_axis
+- suite=geometric
+- run.progress=False

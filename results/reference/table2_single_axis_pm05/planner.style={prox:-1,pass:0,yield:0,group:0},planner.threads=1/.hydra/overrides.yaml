@@ -1,4 +1,0 @@
-- planner.style={prox:-1,pass:0,yield:0,group:0}
-- experiment=table2_single_axis
-- planner.threads=1
-- run.progress=False

@@ -1,4 +1,0 @@
-- planner.style={prox:0,pass:0,yield:-1,group:0}
-- experiment=table2_single_axis
-- planner.threads=1
-- run.progress=False

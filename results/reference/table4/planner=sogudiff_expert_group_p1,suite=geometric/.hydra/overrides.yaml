@@ -1,0 +1,4 @@
+- planner=sogudiff_expert_group_p1
+- experiment=table4_ablations
+- suite=geometric
+- run.progress=False

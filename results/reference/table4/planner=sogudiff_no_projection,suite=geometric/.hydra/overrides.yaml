@@ -1,0 +1,4 @@
+- planner=sogudiff_no_projection
+- experiment=table4_ablations
+- suite=geometric
+- run.progress=False
