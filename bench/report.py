@@ -73,7 +73,9 @@ def load_results(root) -> pd.DataFrame:
     style NaN, faults 0, ...); a ``source_dir`` column holds the directory each
     row was read from (where its ``logs/`` live even if the results were moved).
     Rows repeating (config_hash, suite, index, seed) are dropped, the first kept
-    in path order, with a warning.
+    in path order: silently where the copies agree on the outcome, the step count
+    and every metric (the same episode stored by two runs of one artefact, e.g.
+    Fig. 3's and Fig. 5's neutral), with a warning where they disagree.
     """
     root = Path(root)
     if not root.is_dir():
@@ -97,8 +99,16 @@ def load_results(root) -> pd.DataFrame:
         df[col] = pd.to_numeric(df[col], errors="coerce").astype(np.float64)
     dup = df.duplicated(subset=DUPLICATE_KEY, keep="first")
     if dup.any():
-        warnings.warn(f"load_results: dropped {int(dup.sum())} duplicate episode row(s) (same {DUPLICATE_KEY}) "
-                      f"under {root}", stacklevel=2)
+        # timings (latency) differ between two computations of one episode; its outcome and metrics must not
+        same = list(dict.fromkeys(["outcome", "num_steps"]
+                                  + [c for c in METRIC_COLUMNS if not c.startswith("latency")]))
+        copies = df[df.duplicated(subset=DUPLICATE_KEY, keep=False)]
+        disagree = int((copies.astype({"outcome": str}).groupby(DUPLICATE_KEY)[same]
+                        .nunique(dropna=False) > 1).any(axis=1).sum())
+        if disagree:
+            warnings.warn(f"load_results: dropped {int(dup.sum())} duplicate episode row(s) (same {DUPLICATE_KEY}) "
+                          f"under {root}; the copies of {disagree} episode(s) disagree in outcome or metrics",
+                          stacklevel=2)
         df = df[~dup].reset_index(drop=True)
     return df
 

@@ -109,6 +109,17 @@ def test_duplicates_are_dropped_with_a_warning(results):
     assert len(orca) == 20 and orca["success"].all()  # the first copy (path order) is kept
 
 
+def test_duplicates_that_agree_are_dropped_without_a_warning(results, recwarn):
+    """The same episode stored by two runs of one artefact (equal outcome and metrics, different timings)."""
+    again = R.load_results(results)
+    again = again[again.planner_label == "orca"].drop(columns=["source_dir"]).copy()
+    again["latency_median_ms"] = again["latency_median_ms"] + 1.0
+    write_job(results, "zz_orca_again", again)
+    df = R.load_results(results)
+    assert len(df[df.planner_label == "orca"]) == len(again)
+    assert not [w for w in recwarn if "duplicate" in str(w.message)]
+
+
 def test_empty_or_missing_root(tmp_path):
     with pytest.raises(ValueError, match="no episodes.parquet"):
         R.load_results(tmp_path)
