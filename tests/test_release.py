@@ -20,6 +20,19 @@ def _plan(tmp_path, text: str):
     return path
 
 
+def _released_straight(tmp_path, stop: int):
+    """A one-job plan (the straight-line planner on the first ``stop`` scenes) released into ``tmp_path/ref``."""
+    plan = _plan(tmp_path, f"""
+        artefacts:
+          tiny:
+            runs:
+              - overrides: [planner=straight, suite=random_crowd, suite.stop={stop}]
+    """)
+    root = tmp_path / "ref"
+    assert release.main(["--plan", str(plan), "--root", str(root), "--docs", ""]) == 0
+    return plan, root
+
+
 def test_the_shipped_plan_lists_every_paper_artefact_with_its_episode_count():
     plan = release.load_plan()
     names = [a.name for a in plan]
@@ -94,14 +107,7 @@ def test_a_release_runs_resumes_and_writes_its_manifest_and_page(tmp_path):
 
 
 def test_a_partial_artefact_says_so(tmp_path):
-    plan = _plan(tmp_path, """
-        artefacts:
-          tiny:
-            runs:
-              - overrides: [planner=straight, suite=random_crowd, suite.stop=3]
-    """)
-    root = tmp_path / "ref"
-    assert release.main(["--plan", str(plan), "--root", str(root), "--docs", ""]) == 0
+    plan, root = _released_straight(tmp_path, 3)
     # another planner added to the run: the stored job is kept, the plan grows, the manifest says partial
     plan.write_text(plan.read_text().replace("planner=straight,", '"planner=straight,orca",'))
     artefact = release.load_plan(plan)[0]
@@ -175,14 +181,7 @@ def test_an_unknown_table_is_refused(tmp_path):
 def test_a_stopped_session_is_recorded_with_its_time_and_later_rewrites_keep_working(tmp_path):
     """A release stopped mid-run records its session as failed, with the time it ran; a manifest written by an
     older release with no time for a failed session (``wall_time_s: null``) still rewrites."""
-    plan = _plan(tmp_path, """
-        artefacts:
-          tiny:
-            runs:
-              - overrides: [planner=straight, suite=random_crowd, suite.stop=2]
-    """)
-    root = tmp_path / "ref"
-    assert release.main(["--plan", str(plan), "--root", str(root), "--docs", ""]) == 0
+    plan, root = _released_straight(tmp_path, 2)
     path = root / "tiny" / "MANIFEST.yaml"
     manifest = yaml.safe_load(path.read_text())
     manifest["sessions"].append({"started": "2026-12-17T00:00:00+00:00", "wall_time_s": None, "failed": True})
@@ -199,14 +198,7 @@ def test_a_killed_release_leaves_its_session_and_the_page_says_when_time_is_a_lo
     """A release killed without writing its manifest leaves its session record; the next manifest write keeps it as
     a stopped session with its time, and the page shows the recorded time as a lower bound while sessions do not
     account for every stored episode."""
-    plan = _plan(tmp_path, """
-        artefacts:
-          tiny:
-            runs:
-              - overrides: [planner=straight, suite=random_crowd, suite.stop=2]
-    """)
-    root = tmp_path / "ref"
-    assert release.main(["--plan", str(plan), "--root", str(root), "--docs", ""]) == 0
+    plan, root = _released_straight(tmp_path, 2)
     folder = root / "tiny"
     manifest = yaml.safe_load((folder / "MANIFEST.yaml").read_text())
     assert manifest["sessions"][0]["episodes_added"] == 2 and not (folder / release.SESSION_RECORD).exists()
