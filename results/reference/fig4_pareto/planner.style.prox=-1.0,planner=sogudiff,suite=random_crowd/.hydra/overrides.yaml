@@ -1,0 +1,4 @@
+- planner=sogudiff
+- suite=random_crowd
+- planner.style.prox=-1.0
+- run.progress=False

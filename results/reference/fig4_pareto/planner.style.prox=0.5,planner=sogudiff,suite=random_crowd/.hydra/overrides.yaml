@@ -1,0 +1,4 @@
+- planner=sogudiff
+- suite=random_crowd
+- planner.style.prox=0.5
+- run.progress=False
