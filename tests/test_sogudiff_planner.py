@@ -208,7 +208,8 @@ def test_escape_headings_is_validated():
 
 def test_deploy_config_is_the_paper_planner_with_both_safety_options():
     """``planner=sogudiff_deploy`` = ``planner=sogudiff`` + escape fallback + the 0.05 m acceptance, so its
-    config hash equals the override form's (the shipped ``*_escape8_pen005`` result directories)."""
+    config hash equals the override form's (``+planner.escape_headings=8
+    +planner.projection.max_penetration=0.05``), and rows computed either way are the same rows."""
     from hydra import compose, initialize
     from hydra.utils import instantiate
     from omegaconf import OmegaConf

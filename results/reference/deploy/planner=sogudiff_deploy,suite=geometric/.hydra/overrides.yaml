@@ -1,0 +1,3 @@
+- planner=sogudiff_deploy
+- suite=geometric
+- run.progress=False

@@ -1,0 +1,3 @@
+- planner=sogudiff_deploy
+- suite=random_crowd
+- run.progress=False

@@ -1,8 +1,0 @@
-- name=pareto_prox500_bf16
-- suite=random_crowd
-- planner=sogudiff
-- +variant=sogudiff_prox_m050
-- planner.backend=bf16
-- planner.threads=2
-- run.progress=False
-- run.report=False

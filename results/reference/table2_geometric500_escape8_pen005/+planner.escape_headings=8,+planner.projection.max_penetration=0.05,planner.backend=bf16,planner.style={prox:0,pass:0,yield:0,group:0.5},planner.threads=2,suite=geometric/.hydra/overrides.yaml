@@ -1,8 +1,0 @@
-- planner.style={prox:0,pass:0,yield:0,group:0.5}
-- experiment=table2_single_axis
-- suite=geometric
-- name=table2_geometric500_escape8_pen005
-- planner.backend=bf16
-- planner.threads=2
-- +planner.escape_headings=8
-- +planner.projection.max_penetration=0.05

@@ -1,8 +1,0 @@
-- planner.style={prox:1,pass:-1,yield:-1,group:0}
-- experiment=table3_composition
-- suite=geometric
-- name=table3_geometric500_escape8_pen005
-- planner.backend=bf16
-- planner.threads=2
-- +planner.escape_headings=8
-- +planner.projection.max_penetration=0.05

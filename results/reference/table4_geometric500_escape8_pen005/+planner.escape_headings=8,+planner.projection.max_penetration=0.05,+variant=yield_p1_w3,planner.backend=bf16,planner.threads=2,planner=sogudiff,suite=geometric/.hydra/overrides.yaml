@@ -1,8 +1,0 @@
-- name=table4_geometric500_escape8_pen005
-- suite=geometric
-- planner=sogudiff
-- +variant=yield_p1_w3
-- planner.backend=bf16
-- planner.threads=2
-- +planner.escape_headings=8
-- +planner.projection.max_penetration=0.05
