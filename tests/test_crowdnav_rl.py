@@ -306,3 +306,17 @@ def test_shipped_checkpoint_runs_two_evaluation_episodes(tmp_path, name):
     assert out.returncode == 0, out.stderr[-3000:]
     df = pd.read_parquet(tmp_path / "episodes.parquet")
     assert len(df) == 2 and (df["outcome"] != "error").all()
+
+
+def test_a_resume_drops_the_log_rows_after_its_saved_state(tmp_path):
+    """A run killed after logging past its last saved state resumes at that state: the rows it logged later
+    are removed (they are computed again), rows without a step stay."""
+    from baselines.crowdnav_rl.logs import append_row, drop_rows_after, read_rows
+
+    path = tmp_path / "val.csv"
+    for step in (0, 50400, 100800, 151200):
+        append_row(path, {"step": step, "val_sr": 0.5})
+    append_row(path, {"step": "", "val_sr": 0.1})
+    assert drop_rows_after(path, 100800) == 1
+    assert [r["step"] for r in read_rows(path)] == ["0", "50400", "100800", ""]
+    assert drop_rows_after(path, 100800) == 0 and drop_rows_after(tmp_path / "none.csv", 0) == 0

@@ -1,6 +1,6 @@
-"""Learning-curve files of a training run: append-only CSVs (they survive a resume), a PNG of the
-validation success and collision rates against environment steps, and TensorBoard scalars through
-stable-baselines3's logger where the ``tensorboard`` package is installed."""
+"""Learning-curve files of a training run: append-only CSVs (a resume keeps the rows up to its saved
+state), a PNG of the validation success and collision rates against environment steps, and TensorBoard
+scalars through stable-baselines3's logger where the ``tensorboard`` package is installed."""
 
 from __future__ import annotations
 
@@ -31,6 +31,26 @@ def read_rows(path: Path) -> list[dict]:
         return []
     with open(path, newline="") as f:
         return list(csv.DictReader(f))
+
+
+def drop_rows_after(path: Path, step: int) -> int:
+    """Remove the rows of the CSV ``path`` logged after environment step ``step`` (a run resumed from a state
+    saved at ``step`` computes them again, so keeping them would log those steps twice); rows without a
+    ``step`` value stay.  Returns the number of rows removed."""
+    if not path.exists():
+        return 0
+    with open(path, newline="") as f:
+        reader = csv.DictReader(f)
+        fields, rows = reader.fieldnames or [], list(reader)
+    keep = [r for r in rows if not r.get("step") or float(r["step"]) <= step]
+    if len(keep) < len(rows):
+        tmp = path.with_suffix(".tmp")
+        with open(tmp, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=fields)
+            w.writeheader()
+            w.writerows(keep)
+        tmp.replace(path)
+    return len(rows) - len(keep)
 
 
 def plot_validation(csv_path: Path, png_path: Path, title: str) -> None:

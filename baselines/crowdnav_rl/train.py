@@ -16,8 +16,9 @@
    the network with the best success rate (then the fewest collisions) is written to ``best.pt``.
 
 Outputs in ``out_dir``: ``train.csv`` (one row per update), ``val.csv`` and ``val_curve.png``,
-``bc.csv``, ``best.pt`` (the shipped format), ``state.pt`` (everything needed to resume; written every
-``checkpoint_minutes`` and at the end).  Rerunning the same command resumes from ``state.pt``.
+``bc.csv``, ``best.pt`` (the shipped format), ``state.pt`` (everything needed to resume; written after every
+validation, every ``checkpoint_minutes`` and at the end).  Rerunning the same command resumes from ``state.pt``
+and drops the log rows written after it.
 """
 
 from __future__ import annotations
@@ -37,7 +38,7 @@ from baselines.crowdnav_rl.crowds import TrainingCrowds, dsrnn_reward, training_
 from baselines.crowdnav_rl.evaluation import validate
 from baselines.crowdnav_rl.features import ObservationEncoder
 from baselines.crowdnav_rl.imitation import behaviour_cloning, collect_dagger, collect_orca_demos
-from baselines.crowdnav_rl.logs import ScalarLogger, append_row, plot_validation
+from baselines.crowdnav_rl.logs import ScalarLogger, append_row, drop_rows_after, plot_validation
 from baselines.crowdnav_rl.networks import NETWORKS, build_network, parameter_count
 from baselines.crowdnav_rl.policy import RecurrentPolicy, checkpoint_dict, to_tensors
 from baselines.crowdnav_rl.ppo import PPOConfig, Rollout, ppo_update
@@ -134,6 +135,8 @@ class Trainer:
         self.recent.extend(st["recent"])
         self.rng.bit_generator.state = st["rng"]
         torch.set_rng_state(st["torch_rng"])
+        for file in ("train.csv", "val.csv"):  # rows logged after the state was saved are computed again
+            drop_rows_after(self.out / file, self.step)
         print(f"[train_rl {self.name}] resuming {path} at step {self.step}", file=sys.stderr, flush=True)
         return True
 
@@ -267,8 +270,10 @@ class Trainer:
             if self.updates % int(self.cfg.log_every) == 0:
                 self.log("train.csv", row)
                 self.scalars.record(row, self.step, "train")
-            if self.step >= self.next_val:
+            if self.step >= self.next_val:  # the state is saved with every validation, so best.pt and it agree
                 self.run_validation()
+                self.save_state()
+                last_save = time.perf_counter()
             if time.perf_counter() - last_save > 60.0 * float(self.cfg.checkpoint_minutes):
                 self.save_state()
                 last_save = time.perf_counter()
