@@ -180,12 +180,6 @@ def stored_rows(job_dir: Path) -> int:
     return 0 if rows is None else len(rows)
 
 
-def stored_episodes(artefact: Artefact, root: Path) -> int:
-    """Episodes of an artefact stored in its folder against the expanded plan (a job's surplus rows do not count
-    for another job)."""
-    return progress(artefact, root)[0]
-
-
 def progress(artefact: Artefact, root: Path) -> tuple[int, int]:
     """(stored, planned) episodes of an artefact, counted from its folder against the expanded plan, whether or
     not a release is writing it."""
@@ -253,6 +247,14 @@ def _alive(pid: int) -> bool:
         return True
 
 
+def write_yaml(path: Path, data: dict) -> None:
+    """Write ``data`` to ``path`` through a temporary file, so that a reader never sees a half-written file."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(yaml.safe_dump(data, sort_keys=False, width=120))
+    os.replace(tmp, path)
+
+
 class SessionRecord:
     """A release session on one artefact, kept on disk while it runs (``<artefact>/SESSION.yaml``, rewritten every
     ``period`` seconds by a background thread): when the release is killed without the chance to write its
@@ -272,11 +274,7 @@ class SessionRecord:
         self._thread = threading.Thread(target=self._beat, daemon=True)
 
     def _write(self) -> None:
-        entry = dict(self.entry, wall_time_s=round(time.monotonic() - self.t0, 1))
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = self.path.with_suffix(".tmp")
-        tmp.write_text(yaml.safe_dump(entry, sort_keys=False))
-        os.replace(tmp, self.path)
+        write_yaml(self.path, dict(self.entry, wall_time_s=round(time.monotonic() - self.t0, 1)))
 
     def _beat(self) -> None:
         while not self._stop.wait(self.period):
@@ -395,10 +393,7 @@ def write_manifest(artefact: Artefact, root: Path, repo: Path, jobs: dict[str, l
         "jobs": job_entries,
         "sessions": sessions,
     }
-    folder.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(".tmp")
-    tmp.write_text(yaml.safe_dump(manifest, sort_keys=False, width=120))
-    os.replace(tmp, path)
+    write_yaml(path, manifest)
     if stale is not None:
         (folder / SESSION_RECORD).unlink(missing_ok=True)
     return manifest
@@ -463,7 +458,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
             if stale_session(folder) is not None:  # a killed release's time goes into the manifest first
                 write_manifest(artefact, root, repo, jobs[artefact.name])
             failed = False
-            with SessionRecord(folder, stored_episodes(artefact, root)) as record:
+            with SessionRecord(folder, progress(artefact, root)[0]) as record:
                 try:
                     run_artefact(artefact, root)
                 except RuntimeError as exc:  # a job failed or was stopped: its stored rows stay and count
