@@ -320,3 +320,34 @@ def test_a_resume_drops_the_log_rows_after_its_saved_state(tmp_path):
     assert drop_rows_after(path, 100800) == 1
     assert [r["step"] for r in read_rows(path)] == ["0", "50400", "100800", ""]
     assert drop_rows_after(path, 100800) == 0 and drop_rows_after(tmp_path / "none.csv", 0) == 0
+
+
+def test_a_resume_with_a_larger_validation_set_rescores_the_kept_network(tmp_path, capsys):
+    """``val_episodes`` may change on a resume; the kept best.pt is then scored on the new scenes first, so
+    later networks are compared with it on the same set."""
+    from baselines.crowdnav_rl.evaluation import validate
+    from baselines.crowdnav_rl.policy import load_policy
+    from baselines.crowdnav_rl.train import Trainer, train
+
+    cfg = tiny_cfg(tmp_path)
+    train(cfg)
+    cfg.val_episodes, cfg.total_steps = 5, 20
+    capsys.readouterr()
+    trainer = Trainer(cfg)
+    assert trainer.load_state()
+    assert "rescored on 5 validation scenes" in capsys.readouterr().err
+    policy, ckpt = load_policy(tmp_path / "dsrnn" / "best.pt")
+    expected = validate(policy, trainer.validation_scenes(), trainer.sim_config, trainer.reward, trainer.ppo.gamma)
+    assert trainer.best["val_episodes"] == ckpt["stats"]["val_episodes"] == 5
+    assert trainer.best["val_sr"] == ckpt["stats"]["val_sr"] == expected["val_sr"]
+    assert Trainer(cfg).load_state() and "rescored" not in capsys.readouterr().err  # once only
+
+
+def test_a_row_with_a_new_key_adds_its_column(tmp_path):
+    from baselines.crowdnav_rl.logs import append_row, read_rows
+
+    path = tmp_path / "val.csv"
+    append_row(path, {"step": 0, "val_sr": 0.5})
+    append_row(path, {"step": 10, "val_sr": 0.6, "val_episodes": 300})
+    assert read_rows(path) == [{"step": "0", "val_sr": "0.5", "val_episodes": ""},
+                               {"step": "10", "val_sr": "0.6", "val_episodes": "300"}]

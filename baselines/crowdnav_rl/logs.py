@@ -12,13 +12,24 @@ from typing import Optional, Sequence
 
 def append_row(path: Path, row: dict, columns: Optional[Sequence[str]] = None) -> None:
     """Append ``row`` to the CSV ``path``; the header (``columns``, else the first row's keys) is written with
-    the first row, and later rows fill the columns they have."""
+    the first row, and later rows fill the columns they have.  Without ``columns``, a row with a key the
+    header lacks adds that column (the file is rewritten once, earlier rows leave it empty)."""
     new = not path.exists()
     if new:
         fields = list(columns) if columns is not None else list(row)
     else:
         with open(path, newline="") as f:
             fields = next(csv.reader(f))
+        added = [k for k in row if k not in fields] if columns is None else []
+        if added:
+            rows = read_rows(path)
+            fields += added
+            tmp = path.with_suffix(".tmp")
+            with open(tmp, "w", newline="") as f:
+                w = csv.DictWriter(f, fieldnames=fields, restval="")
+                w.writeheader()
+                w.writerows(rows)
+            tmp.replace(path)
     with open(path, "a", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields, restval="", extrasaction="ignore")
         if new:

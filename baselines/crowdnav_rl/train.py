@@ -14,6 +14,8 @@
 3. Every ``val_every`` steps the deterministic policy runs ``val_episodes`` held-out scenes (seeds
    ``val_seed + k``, disjoint from the training seeds and from the comparison set's 1010-1509);
    the network with the best success rate (then the fewest collisions) is written to ``best.pt``.
+   A resume with another ``val_episodes`` first scores the kept ``best.pt`` on the new set, so that the
+   networks it is compared with later were measured on the same scenes.
 
 Outputs in ``out_dir``: ``train.csv`` (one row per update), ``val.csv`` and ``val_curve.png``,
 ``bc.csv``, ``best.pt`` (the shipped format), ``state.pt`` (everything needed to resume; written after every
@@ -40,7 +42,7 @@ from baselines.crowdnav_rl.features import ObservationEncoder
 from baselines.crowdnav_rl.imitation import behaviour_cloning, collect_dagger, collect_orca_demos
 from baselines.crowdnav_rl.logs import ScalarLogger, append_row, drop_rows_after, plot_validation
 from baselines.crowdnav_rl.networks import NETWORKS, build_network, parameter_count
-from baselines.crowdnav_rl.policy import RecurrentPolicy, checkpoint_dict, to_tensors
+from baselines.crowdnav_rl.policy import RecurrentPolicy, checkpoint_dict, load_policy, to_tensors
 from baselines.crowdnav_rl.ppo import PPOConfig, Rollout, ppo_update
 from envs.simulator import SimConfig
 from envs.types import Outcome
@@ -49,7 +51,7 @@ from planners.apps import print_summary, run_app
 #: Columns of ``bc.csv`` (demonstrations, DAgger rounds and cloning epochs fill different ones).
 BC_COLUMNS = ("stage", "epoch", "bc_loss", "expert_sr", "expert_cr", "policy_sr", "policy_cr", "demos", "seconds")
 #: Config keys that may change between a run and its resume.
-RESUMABLE_KEYS = ("total_steps", "checkpoint_minutes", "export_to", "threads", "out_dir")
+RESUMABLE_KEYS = ("total_steps", "checkpoint_minutes", "export_to", "threads", "out_dir", "val_episodes")
 
 
 def validate_config(cfg: DictConfig) -> None:
@@ -125,7 +127,8 @@ class Trainer:
         if not path.exists():
             return False
         st = torch.load(path, map_location="cpu", weights_only=False)
-        if st["config"] != self.comparable_config():
+        stored = {k: v for k, v in st["config"].items() if k not in RESUMABLE_KEYS}  # a key may turn resumable
+        if stored != self.comparable_config():
             raise ValueError(f"{path} was written by another config; use a new out_dir or delete it")
         self.net.load_state_dict(st["net"])
         self.opt.load_state_dict(st["opt"])
@@ -138,7 +141,29 @@ class Trainer:
         for file in ("train.csv", "val.csv"):  # rows logged after the state was saved are computed again
             drop_rows_after(self.out / file, self.step)
         print(f"[train_rl {self.name}] resuming {path} at step {self.step}", file=sys.stderr, flush=True)
+        if self.best and self.best.get("val_episodes") != int(self.cfg.val_episodes):
+            self.rescore_best()
         return True
+
+    def validation_scenes(self) -> list:
+        return [training_scene(int(self.cfg.val_seed) + k) for k in range(int(self.cfg.val_episodes))]
+
+    def rescore_best(self) -> None:
+        """Score the kept ``best.pt`` on the current validation set (its row and the file's metadata are
+        replaced; ``val.csv`` keeps the scores each network had when it was validated)."""
+        path = self.out / "best.pt"
+        policy, ckpt = load_policy(path)
+        old = self.best
+        row = {"step": old["step"], **validate(policy, self.validation_scenes(), self.sim_config, self.reward,
+                                               self.ppo.gamma),
+               "val_episodes": int(self.cfg.val_episodes), "best": 1, "seconds": old.get("seconds", float("nan"))}
+        self.best = row
+        torch.save({**ckpt, "stats": {**ckpt["stats"], **row}}, path)
+        self.save_state()
+        print(f"[train_rl {self.name}] best.pt (step {old['step']}) rescored on {row['val_episodes']} validation "
+              f"scenes: val_sr={row['val_sr']:.4g} val_cr={row['val_cr']:.4g} (was {old['val_sr']:.4g} / "
+              f"{old['val_cr']:.4g} on {old.get('val_episodes', 'an earlier set of')} scenes)",
+              file=sys.stderr, flush=True)
 
     def policy(self) -> RecurrentPolicy:
         enc = ObservationEncoder(self.encoder.kind, slots=self.encoder.slots, dt=self.encoder.dt,
@@ -147,9 +172,9 @@ class Trainer:
         return RecurrentPolicy(self.net, enc)
 
     def run_validation(self) -> dict:
-        scenes = [training_scene(int(self.cfg.val_seed) + k) for k in range(int(self.cfg.val_episodes))]
         self.net.eval()
-        row = {"step": self.step, **validate(self.policy(), scenes, self.sim_config, self.reward, self.ppo.gamma)}
+        row = {"step": self.step, **validate(self.policy(), self.validation_scenes(), self.sim_config, self.reward,
+                                            self.ppo.gamma), "val_episodes": int(self.cfg.val_episodes)}
         self.net.train()
         improved = not self.best or rank(row) > rank(self.best)
         row["best"] = int(improved)
