@@ -326,6 +326,7 @@ def test_a_resume_with_a_larger_validation_set_rescores_the_kept_network(tmp_pat
     """``val_episodes`` may change on a resume; the kept best.pt is then scored on the new scenes first, so
     later networks are compared with it on the same set."""
     from baselines.crowdnav_rl.evaluation import validate
+    from baselines.crowdnav_rl.logs import read_rows
     from baselines.crowdnav_rl.policy import load_policy
     from baselines.crowdnav_rl.train import Trainer, train
 
@@ -340,6 +341,8 @@ def test_a_resume_with_a_larger_validation_set_rescores_the_kept_network(tmp_pat
     expected = validate(policy, trainer.validation_scenes(), trainer.sim_config, trainer.reward, trainer.ppo.gamma)
     assert trainer.best["val_episodes"] == ckpt["stats"]["val_episodes"] == 5
     assert trainer.best["val_sr"] == ckpt["stats"]["val_sr"] == expected["val_sr"]
+    rescored = [r for r in read_rows(tmp_path / "dsrnn" / "val.csv") if r["rescored"] == "1"]
+    assert len(rescored) == 1 and float(rescored[0]["val_sr"]) == expected["val_sr"]
     assert Trainer(cfg).load_state() and "rescored" not in capsys.readouterr().err  # once only
 
 

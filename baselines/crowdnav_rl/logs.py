@@ -65,8 +65,11 @@ def drop_rows_after(path: Path, step: int) -> int:
 
 
 def plot_validation(csv_path: Path, png_path: Path, title: str) -> None:
-    """Validation SR and CR (``val_sr``, ``val_cr`` columns) against ``step``, as a PNG."""
-    rows = read_rows(csv_path)
+    """Validation SR and CR (``val_sr``, ``val_cr`` columns) against ``step``, as a PNG; the kept network (the
+    last row with ``best`` = 1, which may be its score on a later validation set, a ``rescored`` row) is
+    starred, and a dotted line marks each step where ``val_episodes`` changes."""
+    every = read_rows(csv_path)
+    rows = [r for r in every if r.get("rescored") != "1"]
     if not rows:
         return
     import matplotlib
@@ -78,11 +81,19 @@ def plot_validation(csv_path: Path, png_path: Path, title: str) -> None:
     fig, ax = plt.subplots(figsize=(5, 3.2), dpi=100)
     ax.plot(steps, [float(r["val_sr"]) for r in rows], "o-", label="success")
     ax.plot(steps, [float(r["val_cr"]) for r in rows], "s-", label="collision")
+    kept = [r for r in every if r.get("best") == "1"]
+    if kept:
+        ax.plot(float(kept[-1]["step"]) / 1e6, float(kept[-1]["val_sr"]), "*", color="k", markersize=12,
+                label="kept (best.pt)")
+    for prev, (x, r) in zip(rows, list(zip(steps, rows))[1:]):
+        if r.get("val_episodes") and r.get("val_episodes") != prev.get("val_episodes"):
+            ax.axvline(x, color="grey", linestyle=":")
+            ax.text(x, 0.02, f" {r['val_episodes']} scenes", color="grey", fontsize=7)
     ax.set_xlabel("environment steps (M)")
     ax.set_ylabel("rate on the validation scenes")
     ax.set_ylim(0, 1)
     ax.grid(alpha=0.3)
-    ax.legend()
+    ax.legend(fontsize=8)
     ax.set_title(title)
     fig.tight_layout()
     fig.savefig(png_path)

@@ -149,8 +149,9 @@ class Trainer:
         return [training_scene(int(self.cfg.val_seed) + k) for k in range(int(self.cfg.val_episodes))]
 
     def rescore_best(self) -> None:
-        """Score the kept ``best.pt`` on the current validation set (its row and the file's metadata are
-        replaced; ``val.csv`` keeps the scores each network had when it was validated)."""
+        """Score the kept ``best.pt`` on the current validation set: its row and the file's metadata are
+        replaced, and ``val.csv`` gets the new score as a ``rescored`` row beside the one it had when it was
+        validated."""
         path = self.out / "best.pt"
         policy, ckpt = load_policy(path)
         old = self.best
@@ -159,6 +160,7 @@ class Trainer:
                "val_episodes": int(self.cfg.val_episodes), "best": 1, "seconds": old.get("seconds", float("nan"))}
         self.best = row
         torch.save({**ckpt, "stats": {**ckpt["stats"], **row}}, path)
+        append_row(self.out / "val.csv", {**row, "rescored": 1})
         self.save_state()
         print(f"[train_rl {self.name}] best.pt (step {old['step']}) rescored on {row['val_episodes']} validation "
               f"scenes: val_sr={row['val_sr']:.4g} val_cr={row['val_cr']:.4g} (was {old['val_sr']:.4g} / "

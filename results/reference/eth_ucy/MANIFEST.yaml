@@ -6,11 +6,11 @@ runs:
 status: complete
 episodes: 14000
 planned_episodes: 14000
-wall_time_s: 9943.8
+wall_time_s: 10087.2
 checkpoints:
-  baselines/crowdnav_rl/checkpoints/dsrnn.pt: 2f1261cc829d1e89
+  baselines/crowdnav_rl/checkpoints/dsrnn.pt: 7bed5266568501bc
   baselines/crowdnav_rl/checkpoints/height.pt: ed34222404dd4ccf
-  baselines/crowdnav_rl/checkpoints/navistar.pt: e0b324945f698539
+  baselines/crowdnav_rl/checkpoints/navistar.pt: 98cd2ce66dc686a8
   baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
   baselines/value_rl/checkpoints/lstm_rl.pt: fe204499c4050d84
   baselines/value_rl/checkpoints/rgl.pt: 210167d5cfb0589e
@@ -146,11 +146,11 @@ jobs:
     episodes: 500
     planned: 500
     label: DS-RNN
-    config_hash: 173b29a6753b
+    config_hash: 794c70dc03ae
     suite:
     - eth_ucy
     commits:
-    - faa445f36e19
+    - 58d78670df78
     errors: 0
   planner=height,suite.mode=replay:
     episodes: 500
@@ -166,11 +166,11 @@ jobs:
     episodes: 500
     planned: 500
     label: NaviSTAR
-    config_hash: c041f36e4602
+    config_hash: 7e15378128fb
     suite:
     - eth_ucy
     commits:
-    - b2241eb9363b
+    - 58d78670df78
     errors: 0
   planner=sogudiff,suite.mode=orca_seeded:
     episodes: 500
@@ -286,11 +286,11 @@ jobs:
     episodes: 500
     planned: 500
     label: DS-RNN
-    config_hash: 173b29a6753b
+    config_hash: 794c70dc03ae
     suite:
     - eth_ucy_orca
     commits:
-    - faa445f36e19
+    - 58d78670df78
     errors: 0
   planner=height,suite.mode=orca_seeded:
     episodes: 500
@@ -306,11 +306,11 @@ jobs:
     episodes: 500
     planned: 500
     label: NaviSTAR
-    config_hash: c041f36e4602
+    config_hash: 7e15378128fb
     suite:
     - eth_ucy_orca
     commits:
-    - b2241eb9363b
+    - 58d78670df78
     errors: 0
 sessions:
 - started: '2026-12-18T00:07:12+00:00'
@@ -370,3 +370,27 @@ sessions:
     torch: 2.13.0+cpu
     numpy: 2.4.6
   wall_time_s: 56.0
+- started: '2026-12-18T10:59:11+00:00'
+  commit: 58d78670df78
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 56.4
+  episodes_added: 1000
+- started: '2026-12-18T11:10:48+00:00'
+  commit: 58d78670df78
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 87.0
+  episodes_added: 1000

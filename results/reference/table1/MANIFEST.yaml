@@ -6,11 +6,11 @@ runs:
 status: complete
 episodes: 7000
 planned_episodes: 7000
-wall_time_s: 2743.7
+wall_time_s: 2819.2
 checkpoints:
-  baselines/crowdnav_rl/checkpoints/dsrnn.pt: 2f1261cc829d1e89
+  baselines/crowdnav_rl/checkpoints/dsrnn.pt: 7bed5266568501bc
   baselines/crowdnav_rl/checkpoints/height.pt: ed34222404dd4ccf
-  baselines/crowdnav_rl/checkpoints/navistar.pt: e0b324945f698539
+  baselines/crowdnav_rl/checkpoints/navistar.pt: 98cd2ce66dc686a8
   baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
   baselines/value_rl/checkpoints/lstm_rl.pt: fe204499c4050d84
   baselines/value_rl/checkpoints/rgl.pt: 210167d5cfb0589e
@@ -137,11 +137,11 @@ jobs:
     episodes: 500
     planned: 500
     label: DS-RNN
-    config_hash: 173b29a6753b
+    config_hash: 794c70dc03ae
     suite:
     - random_crowd
     commits:
-    - bec1f99dd544
+    - 58d78670df78
     errors: 0
   planner=height:
     episodes: 500
@@ -157,11 +157,11 @@ jobs:
     episodes: 500
     planned: 500
     label: NaviSTAR
-    config_hash: c041f36e4602
+    config_hash: 7e15378128fb
     suite:
     - random_crowd
     commits:
-    - b2241eb9363b
+    - 58d78670df78
     errors: 0
 sessions:
 - started: '2026-12-17T19:45:35+00:00'
@@ -197,3 +197,27 @@ sessions:
     torch: 2.13.0+cpu
     numpy: 2.4.6
   wall_time_s: 32.3
+- started: '2026-12-18T10:58:16+00:00'
+  commit: 58d78670df78
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 34.1
+  episodes_added: 500
+- started: '2026-12-18T11:09:36+00:00'
+  commit: 58d78670df78
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 41.4
+  episodes_added: 500
