@@ -10,14 +10,14 @@ out_dir: outputs/crowdnav_rl/${rl_network.name}
 export_to: null          # also copy best.pt here at the end (e.g. baselines/crowdnav_rl/checkpoints/dsrnn.pt)
 train_seed: 200000       # random_crowd-distribution seeds train_seed + k (the comparison set is 1010-1509)
 val_seed: 90000          # held-out validation seeds val_seed + k
-val_episodes: 300     # SR's standard error about 2.5 points; a resume with another count rescores best.pt first
+val_episodes: 300        # SR's standard error about 2.5 points; a resume with another count rescores best.pt first
 val_every: 50000         # environment steps between validations
 checkpoint_minutes: 5    # state.pt every this many minutes
 log_every: 5             # updates between train.csv rows
 total_steps: 3000000
 num_envs: 16
 rollout_steps: 30        # steps per environment per update (DS-RNN: 30)
-lr: 1.0e-4               # DS-RNN: 4e-5 (a larger rate is a documented deviation)
+lr: 1.0e-4               # DS-RNN: 4e-5 (a larger rate is a documented deviation); may change on a resume
 critic_warmup_updates: 20
 init_log_std: -1.0       # the Gaussian's log-std after the warm start (DS-RNN starts at 0); null keeps it
 v_pref: 1.0

@@ -238,9 +238,12 @@ def test_training_resumes_and_the_planner_loads_its_checkpoint(tmp_path, capsys,
     out = train(cfg)
     err = capsys.readouterr().err
     assert "resuming" in err and "at step 20" in err and out["step"] == 30
-    cfg.lr = 1.0
+    cfg.ppo.clip = 0.5
     with pytest.raises(ValueError, match="another config"):
         train(cfg)
+    cfg.ppo.clip, cfg.lr, cfg.total_steps = 0.2, 3e-5, 40  # a resume may lower the learning rate
+    train(cfg)
+    assert pd.read_csv(run / "train.csv")["lr"].iloc[-1] == pytest.approx(3e-5)
     assert torch.load(run / "best.pt", weights_only=True)["encoder"]["goal_frame"] is True  # the default
     planner = RecurrentPPOPlanner(network=name, checkpoint=str(run / "best.pt"))
     logs = [lg for lg, _ in run_episodes(planner, [get_scene("random_crowd", i) for i in range(3)], batch_size=2)]

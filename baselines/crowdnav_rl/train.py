@@ -15,7 +15,8 @@
    ``val_seed + k``, disjoint from the training seeds and from the comparison set's 1010-1509);
    the network with the best success rate (then the fewest collisions) is written to ``best.pt``.
    A resume with another ``val_episodes`` first scores the kept ``best.pt`` on the new set, so that the
-   networks it is compared with later were measured on the same scenes.
+   networks it is compared with later were measured on the same scenes; a resume with another ``lr``
+   continues with that learning rate (``train.csv`` logs it).
 
 Outputs in ``out_dir``: ``train.csv`` (one row per update), ``val.csv`` and ``val_curve.png``,
 ``bc.csv``, ``best.pt`` (the shipped format), ``state.pt`` (everything needed to resume; written after every
@@ -51,7 +52,7 @@ from planners.apps import print_summary, run_app
 #: Columns of ``bc.csv`` (demonstrations, DAgger rounds and cloning epochs fill different ones).
 BC_COLUMNS = ("stage", "epoch", "bc_loss", "expert_sr", "expert_cr", "policy_sr", "policy_cr", "demos", "seconds")
 #: Config keys that may change between a run and its resume.
-RESUMABLE_KEYS = ("total_steps", "checkpoint_minutes", "export_to", "threads", "out_dir", "val_episodes")
+RESUMABLE_KEYS = ("total_steps", "checkpoint_minutes", "export_to", "threads", "out_dir", "val_episodes", "lr")
 
 
 def validate_config(cfg: DictConfig) -> None:
@@ -133,6 +134,9 @@ class Trainer:
         self.net.load_state_dict(st["net"])
         self.opt.load_state_dict(st["opt"])
         self.critic_opt.load_state_dict(st["critic_opt"])
+        for opt in (self.opt, self.critic_opt):  # a resume may continue with another learning rate
+            for group in opt.param_groups:
+                group["lr"] = float(self.cfg.lr)
         self.step, self.updates, self.episodes = int(st["step"]), int(st["updates"]), int(st["episodes"])
         self.next_val, self.best, self.seconds = int(st["next_val"]), st["best"], float(st["seconds"])
         self.recent.extend(st["recent"])
@@ -265,7 +269,7 @@ class Trainer:
                 "train_cr": sum(o in (Outcome.COLLISION.value, Outcome.COLLISION_MAP.value) for o, _, _ in rec) / n,
                 "train_return": float(np.mean([r for _, _, r in rec])) if rec else float("nan"),
                 **stats, "std": self.net.log_std.exp().mean().item() if not self.net.discrete else float("nan"),
-                "rollout_s": t_roll, "update_s": t_upd, "seconds": self.seconds}
+                "lr": self.opt.param_groups[0]["lr"], "rollout_s": t_roll, "update_s": t_upd, "seconds": self.seconds}
 
     def run(self) -> dict:
         if not self.load_state():
