@@ -19,6 +19,7 @@ num_envs: 16
 rollout_steps: 30        # steps per environment per update (DS-RNN: 30)
 lr: 1.0e-4               # DS-RNN: 4e-5 (a larger rate is a documented deviation); may change on a resume
 critic_warmup_updates: 20
+init_from: null          # a checkpoint (best.pt, a shipped network) to start from instead of the warm start
 init_log_std: -1.0       # the Gaussian's log-std after the warm start (DS-RNN starts at 0); null keeps it
 v_pref: 1.0
 goal_frame: true         # the robot node carries the goal as an offset from the robot (originals: absolute goal)

@@ -357,3 +357,30 @@ def test_a_row_with_a_new_key_adds_its_column(tmp_path):
     append_row(path, {"step": 10, "val_sr": 0.6, "val_episodes": 300})
     assert read_rows(path) == [{"step": "0", "val_sr": "0.5", "val_episodes": ""},
                                {"step": "10", "val_sr": "0.6", "val_episodes": "300"}]
+
+
+def test_a_run_may_start_from_a_checkpoint_of_the_same_network(tmp_path, capsys):
+    """``init_from`` replaces the warm start by a checkpoint's network (the same weights, so the same first
+    validation); a checkpoint of another size is refused before any work."""
+    from baselines.crowdnav_rl.policy import load_policy
+    from baselines.crowdnav_rl.train import train
+
+    cfg = tiny_cfg(tmp_path)
+    train(cfg)
+    first = tmp_path / "dsrnn" / "best.pt"
+    cfg.out_dir, cfg.init_from, cfg.total_steps, cfg.train_seed = str(tmp_path / "more"), str(first), 10, 300000
+    capsys.readouterr()
+    train(cfg)
+    assert "starting from" in capsys.readouterr().err
+    assert not (tmp_path / "more" / "bc.csv").exists()
+    import pandas as pd
+
+    start = pd.read_csv(tmp_path / "more" / "val.csv").iloc[0]
+    _, ckpt = load_policy(first)
+    assert start["step"] == 0
+    assert (start["val_sr"], start["val_cr"]) == (ckpt["stats"]["val_sr"], ckpt["stats"]["val_cr"])
+    cfg.out_dir = str(tmp_path / "other")
+    cfg.rl_network.kwargs[next(iter(TINY["dsrnn"]))] += 1
+    with pytest.raises(ValueError, match="init_from .* holds kwargs"):
+        train(cfg)
+    assert not (tmp_path / "other").exists()

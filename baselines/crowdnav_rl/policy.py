@@ -63,12 +63,16 @@ class RecurrentPolicy:
         return clip_speed(a.numpy(), self.encoder.v_pref)
 
 
+def encoder_dict(encoder: ObservationEncoder) -> dict:
+    """The encoder's settings as a checkpoint stores them (``ObservationEncoder(**d)`` rebuilds it)."""
+    return {"kind": encoder.kind, "slots": encoder.slots, "dt": encoder.dt, "v_pref": encoder.v_pref,
+            "lidar_beams": encoder.lidar_beams, "lidar_range": encoder.lidar_range,
+            "map_resolution": encoder.map_resolution, "goal_frame": encoder.goal_frame}
+
+
 def checkpoint_dict(name: str, kwargs: dict, net: RecurrentActorCritic, encoder: ObservationEncoder,
                     stats: dict) -> dict:
-    enc = {"kind": encoder.kind, "slots": encoder.slots, "dt": encoder.dt, "v_pref": encoder.v_pref,
-           "lidar_beams": encoder.lidar_beams, "lidar_range": encoder.lidar_range,
-           "map_resolution": encoder.map_resolution, "goal_frame": encoder.goal_frame}
-    return {"network": name, "kwargs": dict(kwargs), "state_dict": net.state_dict(), "encoder": enc,
+    return {"network": name, "kwargs": dict(kwargs), "state_dict": net.state_dict(), "encoder": encoder_dict(encoder),
             "stats": dict(stats)}
 
 

@@ -6,6 +6,9 @@
 1. Warm start (skipped with ``bc.episodes=0``): behaviour cloning from the ORCA robot
    (:mod:`.imitation`; executed with ``bc.noise_std`` noise, labelled without) on training scenes
    and ``bc.dagger_rounds`` DAgger rounds, then the Gaussian's log-std is set to ``init_log_std``.
+   With ``init_from=<checkpoint>`` the run starts from that checkpoint's network instead (actor, critic and
+   log-std as they are; the same network, size and encoder, checked before any work): a shipped network
+   trains on after its ``state.pt`` is gone, best with a new ``train_seed`` so that it meets new scenes.
 2. Recurrent PPO (:mod:`.ppo`) on ``num_envs`` training crowds (:mod:`.crowds`: the
    ``random_crowd`` distribution, training seeds from ``train_seed``, the DS-RNN reward, holonomic
    actions tracked by the unicycle), ``rollout_steps`` per update.  The first
@@ -43,7 +46,7 @@ from baselines.crowdnav_rl.features import ObservationEncoder
 from baselines.crowdnav_rl.imitation import behaviour_cloning, collect_dagger, collect_orca_demos
 from baselines.crowdnav_rl.logs import ScalarLogger, append_row, drop_rows_after, plot_validation
 from baselines.crowdnav_rl.networks import NETWORKS, build_network, parameter_count
-from baselines.crowdnav_rl.policy import RecurrentPolicy, checkpoint_dict, load_policy, to_tensors
+from baselines.crowdnav_rl.policy import RecurrentPolicy, checkpoint_dict, encoder_dict, load_policy, to_tensors
 from baselines.crowdnav_rl.ppo import PPOConfig, Rollout, ppo_update
 from envs.simulator import SimConfig
 from envs.types import Outcome
@@ -69,6 +72,21 @@ def validate_config(cfg: DictConfig) -> None:
         raise ValueError(f"ppo.minibatches = {cfg.ppo.minibatches}; allowed: at most num_envs = {cfg.num_envs}")
     if not float(cfg.lr) > 0:
         raise ValueError(f"lr = {cfg.lr!r}; allowed: a positive number")
+    if cfg.init_from is not None and not Path(str(cfg.init_from)).is_file():
+        raise ValueError(f"init_from = {cfg.init_from!r} is not a file; allowed: null or a checkpoint written by "
+                         "this training (best.pt or a shipped network)")
+
+
+def read_init(cfg: DictConfig, kwargs: dict, encoder: ObservationEncoder) -> dict | None:
+    """The ``init_from`` checkpoint, refused unless it holds this run's network, size and encoder."""
+    if cfg.init_from is None:
+        return None
+    _, ckpt = load_policy(Path(str(cfg.init_from)))
+    ours = {"network": str(cfg.rl_network.name), "kwargs": kwargs, "encoder": encoder_dict(encoder)}
+    for key, need in ours.items():
+        if ckpt[key] != need:
+            raise ValueError(f"init_from = {cfg.init_from!r} holds {key} {ckpt[key]!r}; this run needs {need!r}")
+    return ckpt
 
 
 def rank(row: dict) -> tuple:
@@ -81,7 +99,6 @@ class Trainer:
         validate_config(cfg)
         self.cfg = cfg
         self.out = Path(str(cfg.out_dir))
-        self.out.mkdir(parents=True, exist_ok=True)
         torch.set_num_threads(int(cfg.threads))
         torch.manual_seed(int(cfg.seed))
         self.rng = np.random.default_rng(int(cfg.seed))
@@ -93,6 +110,8 @@ class Trainer:
         self.encoder = ObservationEncoder(self.net.input_kind, slots=int(cfg.slots), dt=self.sim_config.dt,
                                           v_pref=float(cfg.v_pref), lidar_beams=int(cfg.rl_network.lidar_beams),
                                           goal_frame=bool(cfg.goal_frame))
+        self.init = read_init(cfg, self.kwargs, self.encoder)
+        self.out.mkdir(parents=True, exist_ok=True)
         self.ppo = PPOConfig(**OmegaConf.to_container(cfg.ppo, resolve=True))
         self.opt = torch.optim.Adam(self.net.parameters(), lr=float(cfg.lr), eps=1e-5)
         self.critic_opt = torch.optim.Adam(self.net.critic_parameters(), lr=float(cfg.lr), eps=1e-5)
@@ -197,6 +216,12 @@ class Trainer:
 
     # -- stages -------------------------------------------------------------------------------
     def warm_start(self) -> None:
+        if self.init is not None:
+            self.net.load_state_dict(self.init["state_dict"])
+            stats = self.init["stats"]
+            print(f"[train_rl {self.name}] starting from {self.cfg.init_from} (its step {stats.get('step')}, "
+                  f"val_sr {stats.get('val_sr')})", file=sys.stderr, flush=True)
+            return
         bc = self.cfg.bc
         if int(bc.episodes) > 0:
             t0 = time.perf_counter()
