@@ -6,10 +6,10 @@ runs:
 status: complete
 episodes: 14000
 planned_episodes: 14000
-wall_time_s: 10087.2
+wall_time_s: 10151.6
 checkpoints:
-  baselines/crowdnav_rl/checkpoints/dsrnn.pt: 7bed5266568501bc
-  baselines/crowdnav_rl/checkpoints/height.pt: ed34222404dd4ccf
+  baselines/crowdnav_rl/checkpoints/dsrnn.pt: 726144e2f9211a6c
+  baselines/crowdnav_rl/checkpoints/height.pt: 6576851d86efd159
   baselines/crowdnav_rl/checkpoints/navistar.pt: 98cd2ce66dc686a8
   baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
   baselines/value_rl/checkpoints/lstm_rl.pt: fe204499c4050d84
@@ -146,21 +146,21 @@ jobs:
     episodes: 500
     planned: 500
     label: DS-RNN
-    config_hash: 794c70dc03ae
+    config_hash: fa5becef3332
     suite:
     - eth_ucy
     commits:
-    - 58d78670df78
+    - 50459da1dd6c
     errors: 0
   planner=height,suite.mode=replay:
     episodes: 500
     planned: 500
     label: HEIGHT
-    config_hash: 2a0c2b7c31e1
+    config_hash: 1c63b65e7a97
     suite:
     - eth_ucy
     commits:
-    - faa445f36e19
+    - 50459da1dd6c
     errors: 0
   planner=navistar,suite.mode=replay:
     episodes: 500
@@ -286,21 +286,21 @@ jobs:
     episodes: 500
     planned: 500
     label: DS-RNN
-    config_hash: 794c70dc03ae
+    config_hash: fa5becef3332
     suite:
     - eth_ucy_orca
     commits:
-    - 58d78670df78
+    - 50459da1dd6c
     errors: 0
   planner=height,suite.mode=orca_seeded:
     episodes: 500
     planned: 500
     label: HEIGHT
-    config_hash: 2a0c2b7c31e1
+    config_hash: 1c63b65e7a97
     suite:
     - eth_ucy_orca
     commits:
-    - faa445f36e19
+    - 50459da1dd6c
     errors: 0
   planner=navistar,suite.mode=orca_seeded:
     episodes: 500
@@ -394,3 +394,15 @@ sessions:
     numpy: 2.4.6
   wall_time_s: 87.0
   episodes_added: 1000
+- started: '2026-12-18T13:53:04+00:00'
+  commit: 50459da1dd6c
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 64.4
+  episodes_added: 2000
