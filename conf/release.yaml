@@ -26,7 +26,7 @@ artefacts:
       - {label: sicnav_np, name: "SICNav-np (goal = position + 2 s x velocity)", paper: "-"}
       - {label: mpc_cvmm, name: "MPC-CVMM (constant-velocity pedestrians)", paper: "-"}
       - {label: DS-RNN, name: "DS-RNN (holonomic; shipped checkpoint: imitation warm start + 1.16M PPO steps)", paper: "91/4/5, 11.94, 10.63, 3.63, 6.51"}
-      - {label: HEIGHT, name: "HEIGHT (holonomic; shipped checkpoint: imitation warm start + 1.21M PPO steps)", paper: "88/2/10, 11.15, 10.00, 3.58, 7.87"}
+      - {label: HEIGHT, name: "HEIGHT (holonomic; shipped checkpoint: imitation warm start + 1.36M PPO steps)", paper: "88/2/10, 11.15, 10.00, 3.58, 7.87"}
       - {label: NaviSTAR, name: "NaviSTAR (holonomic; shipped checkpoint: imitation warm start + 151k PPO steps)", paper: "81/3/16, 13.61, 10.10, 3.58, 8.89"}
   circle_crossing:
     title: "The baselines out of their training distribution: CrowdNav's circle_crossing (5 pedestrians through the centre)"

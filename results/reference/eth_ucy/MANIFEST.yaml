@@ -6,10 +6,10 @@ runs:
 status: complete
 episodes: 14000
 planned_episodes: 14000
-wall_time_s: 10151.6
+wall_time_s: 10194.0
 checkpoints:
   baselines/crowdnav_rl/checkpoints/dsrnn.pt: 726144e2f9211a6c
-  baselines/crowdnav_rl/checkpoints/height.pt: 6576851d86efd159
+  baselines/crowdnav_rl/checkpoints/height.pt: a1f3cffbb79f926c
   baselines/crowdnav_rl/checkpoints/navistar.pt: 98cd2ce66dc686a8
   baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
   baselines/value_rl/checkpoints/lstm_rl.pt: fe204499c4050d84
@@ -156,11 +156,11 @@ jobs:
     episodes: 500
     planned: 500
     label: HEIGHT
-    config_hash: 1c63b65e7a97
+    config_hash: ebe2c0bf5e9a
     suite:
     - eth_ucy
     commits:
-    - 50459da1dd6c
+    - d566d20178ec
     errors: 0
   planner=navistar,suite.mode=replay:
     episodes: 500
@@ -296,11 +296,11 @@ jobs:
     episodes: 500
     planned: 500
     label: HEIGHT
-    config_hash: 1c63b65e7a97
+    config_hash: ebe2c0bf5e9a
     suite:
     - eth_ucy_orca
     commits:
-    - 50459da1dd6c
+    - d566d20178ec
     errors: 0
   planner=navistar,suite.mode=orca_seeded:
     episodes: 500
@@ -406,3 +406,15 @@ sessions:
     numpy: 2.4.6
   wall_time_s: 64.4
   episodes_added: 2000
+- started: '2026-12-18T14:06:56+00:00'
+  commit: d566d20178ec
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 42.4
+  episodes_added: 1000

@@ -6,10 +6,10 @@ runs:
 status: complete
 episodes: 7000
 planned_episodes: 7000
-wall_time_s: 2855.6
+wall_time_s: 2882.6
 checkpoints:
   baselines/crowdnav_rl/checkpoints/dsrnn.pt: 726144e2f9211a6c
-  baselines/crowdnav_rl/checkpoints/height.pt: 6576851d86efd159
+  baselines/crowdnav_rl/checkpoints/height.pt: a1f3cffbb79f926c
   baselines/crowdnav_rl/checkpoints/navistar.pt: 98cd2ce66dc686a8
   baselines/value_rl/checkpoints/cadrl.pt: 353c7b9a9ec84543
   baselines/value_rl/checkpoints/lstm_rl.pt: fe204499c4050d84
@@ -147,11 +147,11 @@ jobs:
     episodes: 500
     planned: 500
     label: HEIGHT
-    config_hash: 1c63b65e7a97
+    config_hash: ebe2c0bf5e9a
     suite:
     - random_crowd
     commits:
-    - 50459da1dd6c
+    - d566d20178ec
     errors: 0
   planner=navistar:
     episodes: 500
@@ -233,3 +233,15 @@ sessions:
     numpy: 2.4.6
   wall_time_s: 36.4
   episodes_added: 1000
+- started: '2026-12-18T14:06:18+00:00'
+  commit: d566d20178ec
+  machine:
+    cpu: AMD EPYC
+    cores: 2
+    isa:
+    - avx2
+    python: 3.11.7
+    torch: 2.13.0+cpu
+    numpy: 2.4.6
+  wall_time_s: 27.0
+  episodes_added: 500
