@@ -191,10 +191,9 @@ class Trainer:
               file=sys.stderr, flush=True)
 
     def policy(self) -> RecurrentPolicy:
-        enc = ObservationEncoder(self.encoder.kind, slots=self.encoder.slots, dt=self.encoder.dt,
-                                 v_pref=self.encoder.v_pref, lidar_beams=self.encoder.lidar_beams,
-                                 goal_frame=self.encoder.goal_frame)
-        return RecurrentPolicy(self.net, enc)
+        """The training network with a fresh encoder: an encoder holds per-episode slot state, which
+        validation must not share with the training crowds."""
+        return RecurrentPolicy(self.net, ObservationEncoder(**encoder_dict(self.encoder)))
 
     def run_validation(self) -> dict:
         self.net.eval()
