@@ -23,7 +23,9 @@ One control step (paper Sec. IV-B/IV-C), per episode:
    plan that keeps farthest from the predicted obstacles is followed where it beats standing
    (:mod:`planners.sogudiff.projection.escape`); with ``goal_neutral_radius = R`` (0 by default, the
    paper) an episode within R metres of its goal samples with the neutral style, so that a style's
-   bias in the ego frame cannot keep the robot turning on the spot beside its goal;
+   bias in the ego frame cannot keep the robot turning on the spot beside its goal; with
+   ``style_gate`` (off by default, the paper) a step in which no pedestrian can enter the expert's
+   social window samples with the neutral style (:mod:`planners.sogudiff.style_gate`);
 5. the (v, omega) of the projected state at t = 0.25 s within the robot's limits.
 
 ``act_batch`` samples the candidates of all episodes in one model call (with ``backend = bf16``,
@@ -130,7 +132,7 @@ class SoGuDiffPlanner(Planner):
                  backend: str = "fused", seed: int = 0, projection: Optional[dict] = None,
                  retry_candidates: int = 0, evasive_stop: bool = False, escape_headings: int = 0,
                  solver: str = "ddim", timestep_spacing: str = "leading", goal_neutral_radius: float = 0.0,
-                 scene_threads: int = 1):
+                 style_gate: bool = False, scene_threads: int = 1):
         from planners.sogudiff.projection.ocp import FeasibilityProjection, ProjectionConfig
         from planners.sogudiff.runtime.sampler import GuidedSampler
 
@@ -150,6 +152,10 @@ class SoGuDiffPlanner(Planner):
             raise ValueError(f"goal_neutral_radius = {goal_neutral_radius!r}; allowed: a finite distance >= 0 in "
                              f"metres (0 = the paper: the style applies up to the goal)")
         self.goal_neutral_radius = float(goal_neutral_radius)
+        if not isinstance(style_gate, (bool, np.bool_)):
+            raise ValueError(f"style_gate = {style_gate!r}; allowed: true (neutral style where no pedestrian can "
+                             f"enter the social window) or false (the paper)")
+        self.style_gate = bool(style_gate)
         path = resolve_checkpoint(checkpoint)
         self.checkpoint = path
         self.fingerprint = file_fingerprint(path)
@@ -230,6 +236,10 @@ class SoGuDiffPlanner(Planner):
         if self.goal_neutral_radius > 0:  # neutral within the radius of the goal
             near = [float(np.hypot(*(o.goal - o.position))) < self.goal_neutral_radius for o in observations]
             style[np.asarray(near, dtype=bool)] = 0.0
+        if self.style_gate:  # neutral where no style can change the expert's plan
+            from planners.sogudiff.style_gate import in_social_window
+
+            style[~in_social_window(observations, float(self._limits.v_max))] = 0.0
         states = [self._episodes.setdefault(eid, _EpisodeState(seed=self.base_seed)) for eid in episode_ids]
         # each episode's noise comes from its own seed and step: the same sample path in any batch
         seeds = [[self.base_seed, st.seed, st.step] for st in states]

@@ -1,0 +1,85 @@
+"""The style gate (planners/sogudiff/style_gate.py): known answers of the social-window test, and the
+planner sampling with the neutral style where the window is empty."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from envs.types import Observation
+from planners.sogudiff.expert.constants import D_SOC, T_LOOK
+from planners.sogudiff.style_gate import in_social_window, social_window_times
+
+
+def obs_with(peds, mask=None, heading=0.3):
+    """Robot at (1, 2) (its heading and speed do not enter the test); ``peds`` rows (x, y, vx, vy)."""
+    rows = np.zeros((10, 4))
+    peds = np.asarray(peds, dtype=float).reshape(-1, 4)
+    rows[:len(peds)] = peds
+    m = np.zeros(10, dtype=bool)
+    m[:len(peds)] = True if mask is None else mask
+    return Observation(robot=np.array([1.0, 2.0, heading, 0.8, 0.0]), goal=np.array([9.0, 2.0]), pedestrians=rows,
+                       pedestrian_mask=m, local_map=np.zeros((50, 50), np.float32), time=0.0)
+
+
+def test_the_window_is_the_expert_look_ahead_on_its_plan_grid():
+    t = social_window_times()
+    assert t[0] == 0.0 and t[-1] == pytest.approx(2.70) and len(t) == 55
+    assert t[-1] <= T_LOOK < t[-1] + 0.05 and D_SOC == pytest.approx(3.66)
+
+
+def test_oncoming_pedestrian_enters_the_window_by_reach_plus_walk():
+    """Head-on at 1.3 m/s, v_max = 1: the gap left at t = 2.70 s is d - 2.3 * 2.70 = d - 6.21 m."""
+    at = lambda d: obs_with([[1.0 + d, 2.0, -1.3, 0.0]])  # noqa: E731
+    assert in_social_window([at(9.8), at(9.9)], v_max=1.0).tolist() == [True, False]
+    # with the robot standing (v_max = 0) only the pedestrian's walk counts: 9.8 - 3.51 = 6.29 m
+    assert not in_social_window([at(9.8)], v_max=0.0)[0]
+
+
+def test_a_pedestrian_walking_away_faster_than_the_robot_leaves_the_window():
+    """Walking away at 1.3 m/s from a robot that can drive 1 m/s: the gap grows, so its minimum is now."""
+    away = lambda d: obs_with([[1.0 + d, 2.0, 1.3, 0.0]])  # noqa: E731
+    assert in_social_window([away(3.6), away(3.7)], v_max=1.0).tolist() == [True, False]
+    # a pedestrian walking past sideways at 5 m is reachable: sqrt(25 + (1.3 t)^2) - t < 3.66 at t = 2.70
+    side = obs_with([[1.0, 7.0, 1.3, 0.0]])
+    assert np.sqrt(25 + (1.3 * 2.7) ** 2) - 2.7 < D_SOC and in_social_window([side], v_max=1.0)[0]
+
+
+def test_padded_and_masked_rows_and_empty_scenes_are_outside():
+    empty = obs_with([])
+    masked = obs_with([[1.5, 2.0, 0.0, 0.0]], mask=[False])
+    near = obs_with([[1.5, 2.0, 0.0, 0.0]])
+    assert in_social_window([empty, masked, near], v_max=1.0).tolist() == [False, False, True]
+    for bad in (-1.0, float("nan")):
+        with pytest.raises(ValueError, match="v_max"):
+            in_social_window([near], v_max=bad)
+
+
+@pytest.mark.parametrize("gate", [False, True])
+def test_the_planner_samples_neutral_only_where_the_window_is_empty(gate):
+    """Same seed and observation: with the gate, a styled planner acts as the neutral one when every
+    pedestrian is out of reach, and keeps its style when one is near; without it the style always applies."""
+    from envs.scenarios import get_scene
+    from envs.simulator import CrowdSim, SimConfig
+    from planners.base import SceneInfo
+    from planners.sogudiff.planner import DEFAULT_CHECKPOINT, SoGuDiffPlanner
+
+    if not DEFAULT_CHECKPOINT.exists():
+        pytest.skip("no shipped checkpoint")
+    scene = get_scene("geometric_100", 50)
+    obs = CrowdSim(scene, SimConfig()).observation()
+    far = dataclasses.replace(obs, pedestrians=obs.pedestrians.copy())
+    far.pedestrians[:, :2] += 100.0
+    assert in_social_window([obs], 1.0)[0] and not in_social_window([far], 1.0)[0]
+
+    def candidates(o, **kw):
+        p = SoGuDiffPlanner(num_samples=3, ddim_steps=5, **kw)
+        p.reset(SceneInfo.from_scene(scene, SimConfig(), 0, 0))
+        p.act(o)
+        return p.last_candidates()
+
+    styled = dict(style=(0.0, -1.0, 0.0, 0.0), style_gate=gate)
+    assert np.array_equal(candidates(far, **styled), candidates(far)) == gate
+    assert not np.array_equal(candidates(obs, **styled), candidates(obs))
+    with pytest.raises(ValueError, match="style_gate"):
+        SoGuDiffPlanner(style_gate="yes")
