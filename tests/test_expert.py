@@ -170,3 +170,22 @@ def test_expert_axes_check_measures_the_group_label():
         axis_response("pass", "geometric_100")
     with pytest.raises(ValueError, match="no categories"):
         axis_response("yield", "random_crowd")
+
+
+def test_passing_side_known_answers_for_head_on_and_overtaking():
+    """Straight candidates at y = +-0.8 m past a walker: +1 when the robot is on the walker's left."""
+    from bench.diagnostics.openloop import passing_side
+
+    x = np.linspace(0.0, 3.1, 32)
+    left_of_line, right_of_line = (np.stack([x, np.full(32, y)], axis=1) for y in (0.8, -0.8))
+    obst = np.zeros((10, 4))
+    mask = np.zeros(10, dtype=bool)
+    obst[0], mask[0] = [1.0, 0.0, 0.5, 0.0], True  # ahead, walking the robot's way: its left is +y
+    assert passing_side(left_of_line[None], obst, mask, "ahead") == 1.0
+    assert passing_side(right_of_line[None], obst, mask, "ahead") == -1.0
+    assert passing_side(np.stack([left_of_line, right_of_line]), obst, mask, "ahead") == 0.0
+    assert passing_side(left_of_line[None], obst, mask, "oncoming") is None
+    obst[1], mask[1] = [4.0, 0.0, -1.0, 0.0], True  # oncoming: its left is -y
+    assert passing_side(right_of_line[None], obst, mask, "oncoming") == 1.0
+    with pytest.raises(ValueError, match="encounter"):
+        passing_side(left_of_line[None], obst, mask, "behind")

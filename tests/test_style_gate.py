@@ -83,3 +83,17 @@ def test_the_planner_samples_neutral_only_where_the_window_is_empty(gate):
     assert not np.array_equal(candidates(obs, **styled), candidates(obs))
     with pytest.raises(ValueError, match="style_gate"):
         SoGuDiffPlanner(style_gate="yes")
+
+
+def test_gated_config_is_the_paper_planner_with_the_goal_radius_and_the_gate():
+    """``planner=sogudiff_gated`` = ``planner=sogudiff`` + ``goal_neutral_radius=1.0`` + ``style_gate=true``: the
+    same config as the override form, so rows computed either way are the same rows."""
+    from hydra import compose, initialize
+    from omegaconf import OmegaConf
+
+    with initialize(version_base="1.3", config_path="../conf"):
+        gated = compose(config_name="evaluate", overrides=["planner=sogudiff_gated"]).planner
+        paper = compose(config_name="evaluate", overrides=["planner=sogudiff", "+planner.goal_neutral_radius=1.0",
+                                                           "+planner.style_gate=true"]).planner
+    assert OmegaConf.to_yaml(gated) == OmegaConf.to_yaml(paper)
+    assert gated.style_gate is True and gated.goal_neutral_radius == 1.0

@@ -3,18 +3,20 @@
     python -m bench.diagnostics.expert_side --suite geometric_100               # 21 / 22 head-on scenes
     python -m bench.diagnostics.expert_side --suite training --start 200000 --stop 206000 --goal-ahead 45
     python -m bench.diagnostics.expert_side --suite training_encounters --stop 80
+    python -m bench.diagnostics.expert_side --suite geometric_100 --encounter ahead    # overtaking: 1 / 11
 
-For every scene with an oncoming pedestrian (ego ``vx < -0.05``) the sampling
+For every scene with an oncoming pedestrian (ego ``vx < -0.05``; with ``--encounter
+ahead``, a pedestrian ahead walking the robot's way, an overtaking) the sampling
 expert plans the scene at pass = +1 and at pass = -1 (other axes 0); the passing
 side of each best plan is the sign of ``(p - q) . l`` at the closest approach to
-the nearest oncoming pedestrian (``l`` its left normal, +1 = the right-hand
-convention; :func:`bench.diagnostics.openloop.scene_measures`).  A scene *flips*
+the nearest such pedestrian (``l`` its left normal, +1 = the right-hand
+convention; :func:`bench.diagnostics.openloop.passing_side`).  A scene *flips*
 when the side is > 0 at +1 and < 0 at -1.  A model can only learn the axis from
 scenes where the expert's plan flips.
 
-Scene filters: ``--categories`` (default: the head-on categories of each suite)
-and ``--goal-ahead DEG`` (keep scenes whose goal bearing is within DEG of the
-robot's heading).
+Scene filters: ``--categories`` (default: the head-on, or overtaking, categories of
+each suite) and ``--goal-ahead DEG`` (keep scenes whose goal bearing is within DEG
+of the robot's heading).
 """
 
 from __future__ import annotations
@@ -28,23 +30,31 @@ import numpy as np
 #: Head-on categories per suite (used when ``categories`` is not given).
 HEAD_ON = {"geometric": ("passing",), "geometric_100": ("passing",), "training": ("oncoming", "overtake"),
            "training_encounters": ("head_on",)}
+#: Overtaking categories per suite (``encounter="ahead"``).
+OVERTAKING = {"geometric": ("overtaking",), "geometric_100": ("overtaking",), "training": ("overtake",),
+              "training_encounters": ("overtake",)}
 
 
 def side_flips(suite: str, start: int = 0, stop: Optional[int] = None, categories: Optional[Sequence[str]] = None,
-               goal_ahead_deg: Optional[float] = None, budget: str = "default") -> dict:
-    """Expert passing sides at pass = +1 and -1 on the matching scenes of ``suite[start:stop]``."""
+               goal_ahead_deg: Optional[float] = None, budget: str = "default", encounter: str = "oncoming") -> dict:
+    """Expert passing sides at pass = +1 and -1 on the matching scenes of ``suite[start:stop]``, against the
+    nearest oncoming pedestrian (``encounter="oncoming"``) or the nearest one ahead walking the robot's way
+    (``"ahead"``)."""
     from envs.scenarios import get_scene, suite_size
     from planners.sogudiff.conditioning import ego_conditioning
     from planners.sogudiff.expert.sampling import SamplingExpert
-    from bench.diagnostics.openloop import scene_measures
+    from bench.diagnostics.openloop import ENCOUNTERS, passing_side
 
     size = suite_size(suite)
     stop = size if stop is None else int(stop)
     if stop is None:
         raise ValueError(f"suite {suite!r} is unbounded; give stop")
-    cats = tuple(categories) if categories else HEAD_ON.get(suite)
+    if encounter not in ENCOUNTERS:
+        raise ValueError(f"encounter = {encounter!r}; allowed: {list(ENCOUNTERS)}")
+    known = HEAD_ON if encounter == "oncoming" else OVERTAKING
+    cats = tuple(categories) if categories else known.get(suite)
     if not cats:
-        raise ValueError(f"no head-on categories known for suite {suite!r}; give categories (known: {HEAD_ON})")
+        raise ValueError(f"no {encounter} categories known for suite {suite!r}; give categories (known: {known})")
     expert = SamplingExpert(budget=budget, seed=0)
     styles = [np.array([0.0, 1.0, 0.0, 0.0]), np.array([0.0, -1.0, 0.0, 0.0])]
     plus, minus = [], []
@@ -57,10 +67,9 @@ def side_flips(suite: str, start: int = 0, stop: Optional[int] = None, categorie
         start_state, goal, obst, mask, occ, has_map = ego_conditioning(scene)
         results = expert.plan_styles(float(start_state[0]), float(start_state[1]), goal, obst[mask],
                                      occ if has_map else None, styles, rng_seed=i)
-        sides = [scene_measures(r.modes[0].traj_full[None, :, :2], obst, mask, "passing", None).get("pass_side")
-                 for r in results]
+        sides = [passing_side(r.modes[0].traj_full[None, :, :2], obst, mask, encounter) for r in results]
         if sides[0] is None or sides[1] is None:
-            continue  # no oncoming pedestrian in the ego frame
+            continue  # no such pedestrian in the ego frame
         plus.append(sides[0])
         minus.append(sides[1])
     plus, minus = np.asarray(plus), np.asarray(minus)
@@ -77,9 +86,12 @@ def main(argv=None) -> None:
     p.add_argument("--stop", type=int, default=None)
     p.add_argument("--categories", nargs="*", default=None)
     p.add_argument("--goal-ahead", type=float, default=None, help="degrees")
+    p.add_argument("--encounter", default="oncoming", choices=["oncoming", "ahead"],
+                   help="oncoming: head-on passing; ahead: overtaking a pedestrian walking the robot's way")
     args = p.parse_args(argv)
-    r = side_flips(args.suite, args.start, args.stop, args.categories, args.goal_ahead)
-    print(f"{r['suite']}: the expert's side flips between pass +1 and -1 in {r['flips']} / {r['scenes']} head-on "
+    r = side_flips(args.suite, args.start, args.stop, args.categories, args.goal_ahead, encounter=args.encounter)
+    kind = "head-on" if args.encounter == "oncoming" else "overtaking"
+    print(f"{r['suite']}: the expert's side flips between pass +1 and -1 in {r['flips']} / {r['scenes']} {kind} "
           f"scenes (mean side {r['mean_side_plus']:+.3f} at +1, {r['mean_side_minus']:+.3f} at -1)")
 
 

@@ -56,6 +56,32 @@ def _ped_tracks(obst: np.ndarray, mask: np.ndarray, T: int) -> np.ndarray:
     return peds[None, :, :2] + t * peds[None, :, 2:]  # [T, M, 2]
 
 
+#: which pedestrian a passing side is taken against: the nearest one walking towards the robot (ego vx < -0.05)
+#: or the nearest one ahead walking its way (x > 0, vx > 0.05: an overtaking)
+ENCOUNTERS = ("oncoming", "ahead")
+
+
+def passing_side(traj: np.ndarray, obst: np.ndarray, mask: np.ndarray, encounter: str = "oncoming"):
+    """Mean passing side of candidates ``traj [N, T, 2]`` (ego frame) against the encounter's pedestrian:
+    the sign of ``(p - q) . l`` at each candidate's closest approach, ``l`` the pedestrian's left normal
+    (+1 = the right-hand convention of PSB, for head-on and overtaking alike); None without such a pedestrian."""
+    if encounter not in ENCOUNTERS:
+        raise ValueError(f"encounter = {encounter!r}; allowed: {list(ENCOUNTERS)}")
+    peds = obst[mask]
+    vel = peds[:, 2:]
+    pick = vel[:, 0] < -0.05 if encounter == "oncoming" else (vel[:, 0] > 0.05) & (peds[:, 0] > 0.0)
+    idx = np.flatnonzero(pick)
+    if not idx.size:
+        return None
+    j = idx[np.argmin(np.linalg.norm(peds[idx, :2], axis=1))]
+    N, T, _ = traj.shape
+    q = _ped_tracks(obst, mask, T)[:, j]  # [T, 2]
+    k = np.argmin(np.linalg.norm(traj - q[None], axis=-1), axis=1)
+    rel = traj[np.arange(N), k] - q[k]
+    h = vel[j] / np.linalg.norm(vel[j])
+    return float(np.mean(np.sign(rel @ np.array([-h[1], h[0]]))))
+
+
 def scene_measures(traj: np.ndarray, obst: np.ndarray, mask: np.ndarray, category: str, group_ids) -> dict:
     """Per-scene open-loop measures of candidates ``traj [N, T, 2]`` (ego frame)."""
     N, T, _ = traj.shape
@@ -65,15 +91,9 @@ def scene_measures(traj: np.ndarray, obst: np.ndarray, mask: np.ndarray, categor
         d = np.linalg.norm(traj[:, :, None, :] - q[None], axis=-1)  # [N, T, M]
         out["clearance"] = float(d.min(axis=(1, 2)).mean())
         if category == "passing":
-            vel = obst[mask][:, 2:]
-            oncoming = np.flatnonzero(vel[:, 0] < -0.05)
-            if oncoming.size:
-                j = oncoming[np.argmin(np.linalg.norm(obst[mask][oncoming, :2], axis=1))]
-                k = np.argmin(d[:, :, j], axis=1)
-                rel = traj[np.arange(N), k] - q[k, j]
-                h = vel[j] / np.linalg.norm(vel[j])
-                left = np.array([-h[1], h[0]])
-                out["pass_side"] = float(np.mean(np.sign(rel @ left)))
+            side = passing_side(traj, obst, mask, "oncoming")
+            if side is not None:
+                out["pass_side"] = side
         if category == "group":
             ids = np.asarray(group_ids)[mask]
             pairs = [(a, b) for a in range(len(ids)) for b in range(a + 1, len(ids))
