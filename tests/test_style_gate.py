@@ -1,5 +1,5 @@
-"""The style gate (planners/sogudiff/style_gate.py): known answers of the social-window test, and the
-planner sampling with the neutral style where the window is empty."""
+"""The style gate (planners/sogudiff/style_gate.py): known answers of the window test and of the gated
+axes, and the planner sampling a gated axis at 0 where no pedestrian is near enough for it to matter."""
 
 import dataclasses
 
@@ -8,7 +8,8 @@ import pytest
 
 from envs.types import Observation
 from planners.sogudiff.expert.constants import D_SOC, T_LOOK
-from planners.sogudiff.style_gate import in_social_window, social_window_times
+from planners.sogudiff.style_gate import (GATE_RADIUS, R_GROUP, gate_style, in_social_window, social_window_times,
+                                          window_distance)
 
 
 def obs_with(peds, mask=None, heading=0.3):
@@ -45,6 +46,21 @@ def test_a_pedestrian_walking_away_faster_than_the_robot_leaves_the_window():
     assert np.sqrt(25 + (1.3 * 2.7) ** 2) - 2.7 < D_SOC and in_social_window([side], v_max=1.0)[0]
 
 
+def test_each_gated_axis_has_its_radius_and_yield_is_never_gated():
+    """prox and pass at D_soc; group at sqrt(3.66^2 + ((3.66 + 0.67 * 2.73) / 2)^2) = 4.58 m; yield kept."""
+    assert GATE_RADIUS == {"prox": D_SOC, "pass": D_SOC, "group": R_GROUP}
+    assert R_GROUP == pytest.approx(np.hypot(3.66, (3.66 + 0.67 * 3.66 / 1.34) / 2), abs=0.01)
+    assert R_GROUP == pytest.approx(4.58, abs=0.01)
+    standing = lambda d: obs_with([[1.0 + d, 2.0, 0.0, 0.0]])  # noqa: E731  window distance d - 2.70 (v_max 1)
+    obs = [standing(2.70 + 3.0), standing(2.70 + 4.0), standing(2.70 + 5.0)]
+    np.testing.assert_allclose(window_distance(obs, 1.0), [3.0, 4.0, 5.0])
+    style = np.tile([0.5, -1.0, 1.0, 1.0], (3, 1))
+    np.testing.assert_array_equal(gate_style(style, obs, 1.0), [[0.5, -1.0, 1.0, 1.0],   # within every radius
+                                                                [0.0, 0.0, 1.0, 1.0],    # beyond D_soc
+                                                                [0.0, 0.0, 1.0, 0.0]])   # beyond R_group too
+    assert window_distance([obs_with([])], 1.0)[0] == np.inf
+
+
 def test_padded_and_masked_rows_and_empty_scenes_are_outside():
     empty = obs_with([])
     masked = obs_with([[1.5, 2.0, 0.0, 0.0]], mask=[False])
@@ -57,8 +73,9 @@ def test_padded_and_masked_rows_and_empty_scenes_are_outside():
 
 @pytest.mark.parametrize("gate", [False, True])
 def test_the_planner_samples_neutral_only_where_the_window_is_empty(gate):
-    """Same seed and observation: with the gate, a styled planner acts as the neutral one when every
-    pedestrian is out of reach, and keeps its style when one is near; without it the style always applies."""
+    """Same seed and observation: with the gate, a pass-styled planner acts as the neutral one when every
+    pedestrian is out of reach, and keeps its style when one is near; a yield style always applies; without
+    the gate every style always applies."""
     from envs.scenarios import get_scene
     from envs.simulator import CrowdSim, SimConfig
     from planners.base import SceneInfo
@@ -81,6 +98,7 @@ def test_the_planner_samples_neutral_only_where_the_window_is_empty(gate):
     styled = dict(style=(0.0, -1.0, 0.0, 0.0), style_gate=gate)
     assert np.array_equal(candidates(far, **styled), candidates(far)) == gate
     assert not np.array_equal(candidates(obs, **styled), candidates(obs))
+    assert not np.array_equal(candidates(far, style=(0.0, 0.0, 1.0, 0.0), style_gate=gate), candidates(far))
     with pytest.raises(ValueError, match="style_gate"):
         SoGuDiffPlanner(style_gate="yes")
 

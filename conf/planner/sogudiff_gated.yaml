@@ -1,8 +1,9 @@
 # SoGuDiff with its style applied only where a style can matter: the paper's planner (sogudiff.yaml) plus two
 # options that are not in the paper. Within 1 m of the goal the neutral style is sampled (goal_neutral_radius),
-# and so is every step in which no pedestrian can come within the Hall social distance of a path the robot
-# can drive during the expert's look-ahead (style_gate; planners/sogudiff/style_gate.py). Both stop a style's
-# bias in the robot's frame from keeping the robot turning beside its goal after the pedestrians have gone.
+# and the prox, pass and group axes are sampled at 0 in every step in which no pedestrian can come near enough
+# to a path the robot can drive for them to change the expert's plan (style_gate; planners/sogudiff/style_gate.py).
+# Both stop a style's bias in the robot's frame from keeping the robot turning beside its goal after the
+# pedestrians have gone.
 # Measured on geometric_100 in docs/decisions.md ("The style gate"); the reference tables use sogudiff.yaml.
 defaults:
   - sogudiff

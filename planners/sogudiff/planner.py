@@ -24,8 +24,9 @@ One control step (paper Sec. IV-B/IV-C), per episode:
    (:mod:`planners.sogudiff.projection.escape`); with ``goal_neutral_radius = R`` (0 by default, the
    paper) an episode within R metres of its goal samples with the neutral style, so that a style's
    bias in the ego frame cannot keep the robot turning on the spot beside its goal; with
-   ``style_gate`` (off by default, the paper) a step in which no pedestrian can enter the expert's
-   social window samples with the neutral style (:mod:`planners.sogudiff.style_gate`);
+   ``style_gate`` (off by default, the paper) the prox, pass and group axes are sampled at 0 in a step
+   in which no pedestrian can come near enough for them to change the expert's plan
+   (:mod:`planners.sogudiff.style_gate`);
 5. the (v, omega) of the projected state at t = 0.25 s within the robot's limits.
 
 ``act_batch`` samples the candidates of all episodes in one model call (with ``backend = bf16``,
@@ -153,8 +154,8 @@ class SoGuDiffPlanner(Planner):
                              f"metres (0 = the paper: the style applies up to the goal)")
         self.goal_neutral_radius = float(goal_neutral_radius)
         if not isinstance(style_gate, (bool, np.bool_)):
-            raise ValueError(f"style_gate = {style_gate!r}; allowed: true (neutral style where no pedestrian can "
-                             f"enter the social window) or false (the paper)")
+            raise ValueError(f"style_gate = {style_gate!r}; allowed: true (prox, pass and group at 0 where no "
+                             f"pedestrian is near enough for them to matter) or false (the paper)")
         self.style_gate = bool(style_gate)
         path = resolve_checkpoint(checkpoint)
         self.checkpoint = path
@@ -236,10 +237,10 @@ class SoGuDiffPlanner(Planner):
         if self.goal_neutral_radius > 0:  # neutral within the radius of the goal
             near = [float(np.hypot(*(o.goal - o.position))) < self.goal_neutral_radius for o in observations]
             style[np.asarray(near, dtype=bool)] = 0.0
-        if self.style_gate:  # neutral where no style can change the expert's plan
-            from planners.sogudiff.style_gate import in_social_window
+        if self.style_gate:  # an axis at 0 where it cannot change the expert's plan
+            from planners.sogudiff.style_gate import gate_style
 
-            style[~in_social_window(observations, float(self._limits.v_max))] = 0.0
+            style = gate_style(style, observations, float(self._limits.v_max)).astype(np.float32)
         states = [self._episodes.setdefault(eid, _EpisodeState(seed=self.base_seed)) for eid in episode_ids]
         # each episode's noise comes from its own seed and step: the same sample path in any batch
         seeds = [[self.base_seed, st.seed, st.step] for st in states]
