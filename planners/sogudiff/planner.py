@@ -240,7 +240,7 @@ class SoGuDiffPlanner(Planner):
         if self.style_gate:  # an axis at 0 where it cannot change the expert's plan
             from planners.sogudiff.style_gate import gate_style
 
-            style = gate_style(style, observations, float(self._limits.v_max)).astype(np.float32)
+            style = gate_style(style, observations, float(self._limits.v_max))
         states = [self._episodes.setdefault(eid, _EpisodeState(seed=self.base_seed)) for eid in episode_ids]
         # each episode's noise comes from its own seed and step: the same sample path in any batch
         seeds = [[self.base_seed, st.seed, st.step] for st in states]

@@ -24,8 +24,8 @@ justified it have gone, e.g. turning on the spot beside the goal. With the gate 
 The yield axis is never gated: its terms (ttc, cut) see any pedestrian on a collision course, at any
 distance.
 
-``f(t) = |r + u t| - v t`` is convex in t, and it is evaluated on the expert's own time grid
-(``PLAN_DT`` = 0.05 s steps up to ``T_look``), so the test is exact on that grid.
+``f(t) = |r + u t| - v t`` is convex in t; it is evaluated on the plan's 0.05 s grid (``PLAN_DT``) from
+0 to the last step within ``T_look`` (2.70 s; the expert's own grid runs from 0.05 s to 2.75 s).
 """
 
 from __future__ import annotations
