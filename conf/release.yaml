@@ -45,6 +45,17 @@ artefacts:
     tables: [style]
     runs:
       - overrides: [experiment=table2_single_axis, suite=geometric]
+  fig5_sweep_gated:
+    title: "Fig. 5 with the style gate (planner=sogudiff_gated): the same four scenes and 10 seeds"
+    tables: []
+    runs:
+      - overrides: [experiment=fig_sweep, planner=sogudiff_gated, planner.threads=1, hydra/launcher=joblib]
+  table2_gated:
+    title: "Table II with the style gate (planner=sogudiff_gated): the same sweep, the same 500 geometric scenes"
+    tables: [style]
+    runs:
+      - overrides: [experiment=table2_single_axis, suite=geometric, planner=sogudiff_gated, planner.threads=1,
+                    hydra/launcher=joblib]
   table3:
     title: "Table III: the six composed styles on the 500 geometric scenes"
     tables: [style]
