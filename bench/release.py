@@ -60,9 +60,11 @@ class Run:
 @dataclass
 class Artefact:
     """One folder of the canonical set: its runs, the artefacts whose rows its figures pool (``pool_with``,
-    Fig. 4 with Table I), the README table built from it (``readme_table``: label, name, paper row), the
-    tables its section of ``docs/results.md`` shows (``tables``) and the row its results page compares every
-    other row with (``page_reference``, a planner label; default: the page's first row)."""
+    Fig. 4 with Table I), the README table built from it (``readme_table``: label, name, paper row; for an
+    artefact whose ``tables`` has ``style``, ``readme_columns`` names the artefacts whose rows of the same label
+    fill its columns, each ``{artefact, heading}``, default: its own rows), the tables its section of
+    ``docs/results.md`` shows (``tables``) and the row its results page compares every other row with
+    (``page_reference``, a planner label; default: the page's first row)."""
 
     name: str
     title: str
@@ -71,6 +73,7 @@ class Artefact:
     readme_table: list[dict] = field(default_factory=list)
     tables: list[str] = field(default_factory=lambda: ["comparison"])
     page_reference: Optional[str] = None
+    readme_columns: list[dict] = field(default_factory=list)
 
 
 @dataclass
@@ -113,8 +116,18 @@ def load_plan(path: Optional[Path] = None) -> list[Artefact]:
         if any(t not in ARTEFACT_TABLES for t in tables):
             raise ValueError(f"{path}: {name}.tables = {tables}: each must be one of {ARTEFACT_TABLES}")
         reference = spec.get("page_reference")
+        columns = list(spec.get("readme_columns", []) or [])
+        if not all(isinstance(c, dict) and {"artefact", "heading"} <= set(c) for c in columns):
+            raise ValueError(f"{path}: {name}.readme_columns entries need 'artefact' (an artefact of the plan) and "
+                             f"'heading'")
         out.append(Artefact(str(name), str(spec.get("title", name)), runs, pool, table, tables,
-                            None if reference is None else str(reference)))
+                            None if reference is None else str(reference), columns))
+    names = {a.name for a in out}
+    for a in out:
+        unknown = [c["artefact"] for c in a.readme_columns if c["artefact"] not in names]
+        if unknown:
+            raise ValueError(f"{path}: {a.name}.readme_columns names {unknown}, which are not artefacts of the plan; "
+                             f"the artefacts are {sorted(names)}")
     return out
 
 

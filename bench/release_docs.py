@@ -103,7 +103,9 @@ def artefact_section(artefact: Artefact, root: Path, docs_dir: Path, counts: tup
 def readme_block(artefact: Artefact, root: Path, base: Path) -> str:
     """The README's table of an artefact with a ``readme_table``: SR/TR/CR/ER, TTG, PL, MeanD, PSI per listed
     planner label (means over the stored rows), beside the paper's row; a label without stored rows is
-    left out and named in a line under the table."""
+    left out and named in a line under the table.  A style artefact's table is :func:`style_readme_block`."""
+    if "style" in artefact.tables:
+        return style_readme_block(artefact, root, base)
     from bench.metrics import aggregate
 
     df = report.load_results(root / artefact.name)
@@ -124,6 +126,38 @@ def readme_block(artefact: Artefact, root: Path, base: Path) -> str:
               f"([manifest]({_rel(root / artefact.name / MANIFEST, base)}))."]
     if missing:
         lines.append(f"No stored rows yet: {', '.join(missing)}.")
+    return "\n".join(lines)
+
+
+def _style_cell(a) -> str:
+    rates = "/".join(f"{a[m]:.1f}" for m in ("sr", "tr", "cr"))
+    return f"{rates}, {a['mean_d']:.2f}, {a['psb']:+.3f}, {a['tcr']:.2f}, {a['pcr']:.2f}, {a['gsr']:.2f}"
+
+
+def style_readme_block(artefact: Artefact, root: Path, base: Path) -> str:
+    """The README's table of a style artefact (Table II): per listed label, SR/TR/CR, MeanD, PSB, TCR, PCR, GSR
+    (means over the stored rows) of each artefact of ``readme_columns`` (default: its own rows), one column
+    each, beside the paper's row.  A label without stored rows in a column's artefact shows "-" there."""
+    from bench.metrics import aggregate
+
+    columns = artefact.readme_columns or [{"artefact": artefact.name, "heading": "ours"}]
+    aggs, counts = [], []
+    for col in columns:
+        folder = root / col["artefact"]
+        df = report.load_results(folder) if any(folder.rglob("episodes.parquet")) else None
+        aggs.append(None if df is None else aggregate(df, ["planner_label"], n_boot=1).set_index("planner_label"))
+        manifest = read_manifest(folder) or {}
+        counts.append(f"{col['artefact']}: {0 if df is None else len(df):,} episodes, "
+                      f"{manifest.get('status', 'not generated')} ([manifest]({_rel(folder / MANIFEST, base)}))")
+    lines = ["Each cell: SR/TR/CR (%), MeanD (m), PSB, TCR (%), PCR (%), GSR (%); in bold, the paper's metric of the "
+             "axis.", "",
+             "| style | " + " | ".join(c["heading"] for c in columns) + " | paper |",
+             "|---|" + "---|" * len(columns) + "---|"]
+    for row in artefact.readme_table:
+        cells = [_style_cell(a.loc[row["label"]]) if a is not None and row["label"] in a.index else "-"
+                 for a in aggs]
+        lines.append(f"| {row['name']} | " + " | ".join(cells) + f" | {row.get('paper', '-')} |")
+    lines += ["", "; ".join(counts) + "."]
     return "\n".join(lines)
 
 

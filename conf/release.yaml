@@ -45,6 +45,21 @@ artefacts:
     tables: [style]
     runs:
       - overrides: [experiment=table2_single_axis, suite=geometric]
+    # The README's Table II: neutral and each axis at -1 and +1, the paper planner's rows beside the gated
+    # planner's (table2_gated) and the paper's (SR/TR/CR, MeanD, PSB, TCR, PCR, GSR)
+    readme_columns:
+      - {artefact: table2, heading: "ours, `planner=sogudiff` (the paper's planner)"}
+      - {artefact: table2_gated, heading: "ours, `planner=sogudiff_gated` (style gate)"}
+    readme_table:
+      - {label: sogudiff (neutral), name: neutral, paper: "96/4/0, 2.38, +0.071, 0.38, 2.31, 17.97"}
+      - {label: sogudiff (prox=-1), name: prox -1, paper: "100/0/0, **2.27**, -0.148, 2.37, 3.40, 20.32"}
+      - {label: sogudiff (prox=+1), name: prox +1, paper: "95/5/0, **3.28**, +0.232, 0.02, 0.00, 0.00"}
+      - {label: sogudiff (pass=-1), name: pass -1, paper: "100/0/0, 2.55, **-0.705**, 0.54, 1.35, 9.08"}
+      - {label: sogudiff (pass=+1), name: pass +1, paper: "100/0/0, 2.59, **+0.763**, 0.53, 1.10, 8.83"}
+      - {label: sogudiff (yield=-1), name: yield -1, paper: "96/4/0, 2.36, +0.162, **1.03**, **3.00**, 20.38"}
+      - {label: sogudiff (yield=+1), name: yield +1, paper: "97/3/0, 2.44, -0.062, **0.19**, **0.58**, 10.62"}
+      - {label: sogudiff (group=-1), name: group -1, paper: "95/5/0, 2.37, +0.119, 0.36, 2.57, **20.00**"}
+      - {label: sogudiff (group=+1), name: group +1, paper: "100/0/0, 2.42, +0.017, 0.34, 1.18, **7.54**"}
   fig5_sweep_gated:
     title: "Fig. 5 with the style gate (planner=sogudiff_gated): the same four scenes and 10 seeds"
     tables: []

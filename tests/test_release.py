@@ -39,10 +39,12 @@ def test_the_shipped_plan_lists_every_paper_artefact_with_its_episode_count():
     assert names[0] == "table1"  # the headline first
     assert {"table1", "table2", "table3", "table4", "fig4_pareto", "fig3_fig5_trajectories", "deploy"} <= set(names)
     counts = {a.name: sum(j.episodes for r in a.runs for j in release.planned_jobs(r)) for a in plan
-              if a.name in ("table2", "table3", "fig4_pareto", "fig3_fig5_trajectories")}
-    # Table II: 17 style points x 500 geometric scenes; III: 6 x 500; Fig. 4: 8 prox points x 500 (prox 0 is
-    # Table I's row); Fig. 5 + Fig. 3: (17 + 7) styles x 10 seeds x 4 scenes
-    assert counts == {"table2": 8500, "table3": 3000, "fig4_pareto": 4000, "fig3_fig5_trajectories": 960}
+              if a.name in ("table2", "table2_gated", "table3", "fig4_pareto", "fig3_fig5_trajectories",
+                            "fig5_sweep_gated")}
+    # Table II (with and without the style gate): 17 style points x 500 geometric scenes; III: 6 x 500; Fig. 4:
+    # 8 prox points x 500 (prox 0 is Table I's row); Fig. 5 + Fig. 3: (17 + 7) styles x 10 seeds x 4 scenes
+    assert counts == {"table2": 8500, "table2_gated": 8500, "table3": 3000, "fig4_pareto": 4000,
+                      "fig3_fig5_trajectories": 960, "fig5_sweep_gated": 680}
 
 
 def test_planned_job_folders_are_the_ones_the_evaluator_writes():
@@ -58,6 +60,9 @@ def test_planned_job_folders_are_the_ones_the_evaluator_writes():
     ("artefacts:\n  a: {runs: [{overrides: [planner]}]}", "key=value"),
     ("artefacts:\n  a: {runs: [{overrides: [planner=orca], dir: x/y}]}", "plain folder"),
     ("artefacts:\n  a: {pool_with: [b], runs: [{overrides: [planner=orca]}]}", "listed before"),
+    ("artefacts:\n  a: {readme_columns: [{artefact: b, heading: B}], runs: [{overrides: [planner=orca]}]}",
+     "not artefacts of the plan"),
+    ("artefacts:\n  a: {readme_columns: [{artefact: a}], runs: [{overrides: [planner=orca]}]}", "'heading'"),
 ])
 def test_a_broken_plan_is_refused_with_what_is_wrong(tmp_path, text, message):
     with pytest.raises(ValueError, match=message):
@@ -171,6 +176,43 @@ def test_the_readme_block_is_rebuilt_from_the_stored_rows(tmp_path):
     assert f"| ORCA | {orca['sr']:.1f}/{orca['tr']:.1f}/{orca['cr']:.1f}/{orca['er']:.1f} | {orca['ttg']:.2f} |" in text
     assert "| 98/0/2 |" in text and "No stored rows yet: Missing planner." in text
     assert "[manifest](ref/tiny/MANIFEST.yaml)" in text
+
+
+def test_a_style_readme_block_puts_each_artefacts_rows_in_its_column_beside_the_paper(tmp_path):
+    plan = _plan(tmp_path, """
+        artefacts:
+          first:
+            tables: [style]
+            runs:
+              - overrides: [planner=orca, suite=random_crowd, suite.stop=2]
+            readme_columns:
+              - {artefact: first, heading: ours A}
+              - {artefact: second, heading: ours B}
+            readme_table:
+              - {label: orca, name: the row, paper: "96/4/0, 2.38"}
+          second:
+            tables: [style]
+            runs:
+              - overrides: [planner=straight, suite=random_crowd, suite.stop=2, label=orca]
+    """)
+    root = tmp_path / "ref"
+    readme = tmp_path / "README.md"
+    readme.write_text("<!-- bench.release first: generated from the canonical set, do not edit -->\n"
+                      "<!-- end bench.release first -->\n")
+    assert release.main(["--plan", str(plan), "--root", str(root), "--docs", "", "--readme", str(readme)]) == 0
+    from bench.metrics import aggregate
+    from bench.report import load_results
+
+    cells = []
+    for name in ("first", "second"):
+        a = aggregate(load_results(root / name), ["planner_label"], n_boot=1).set_index("planner_label").loc["orca"]
+        cells.append(f"{a['sr']:.1f}/{a['tr']:.1f}/{a['cr']:.1f}, {a['mean_d']:.2f}, {a['psb']:+.3f}, "
+                     f"{a['tcr']:.2f}, {a['pcr']:.2f}, {a['gsr']:.2f}")
+    text = readme.read_text()
+    assert cells[0] != cells[1]  # the two planners differ, so a column filled from the wrong artefact shows
+    assert "| style | ours A | ours B | paper |" in text
+    assert f"| the row | {cells[0]} | {cells[1]} | 96/4/0, 2.38 |" in text
+    assert "first: 2 episodes, complete" in text and "second: 2 episodes, complete" in text
 
 
 def test_an_unknown_table_is_refused(tmp_path):
