@@ -1,0 +1,6 @@
+- run.seed=2
+- planner.style={prox:-1,pass:0,yield:0,group:0}
+- experiment=fig_sweep
+- planner=sogudiff_gated
+- planner.threads=1
+- run.progress=False

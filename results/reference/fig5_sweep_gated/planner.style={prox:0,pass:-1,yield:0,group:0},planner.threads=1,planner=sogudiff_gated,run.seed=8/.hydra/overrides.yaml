@@ -1,0 +1,6 @@
+- run.seed=8
+- planner.style={prox:0,pass:-1,yield:0,group:0}
+- experiment=fig_sweep
+- planner=sogudiff_gated
+- planner.threads=1
+- run.progress=False
