@@ -8,7 +8,7 @@ import pytest
 
 from envs.types import Observation
 from planners.sogudiff.expert.constants import D_SOC, T_LOOK
-from planners.sogudiff.style_gate import (GATE_RADIUS, R_GROUP, gate_style, in_social_window, social_window_times,
+from planners.sogudiff.style_gate import (GATE_RADIUS, R_GROUP, gate_style, social_window_times,
                                           window_distance)
 
 
@@ -32,18 +32,18 @@ def test_the_window_is_the_expert_look_ahead_on_its_plan_grid():
 def test_oncoming_pedestrian_enters_the_window_by_reach_plus_walk():
     """Head-on at 1.3 m/s, v_max = 1: the gap left at t = 2.70 s is d - 2.3 * 2.70 = d - 6.21 m."""
     at = lambda d: obs_with([[1.0 + d, 2.0, -1.3, 0.0]])  # noqa: E731
-    assert in_social_window([at(9.8), at(9.9)], v_max=1.0).tolist() == [True, False]
+    assert (window_distance([at(9.8), at(9.9)], v_max=1.0) < D_SOC).tolist() == [True, False]
     # with the robot standing (v_max = 0) only the pedestrian's walk counts: 9.8 - 3.51 = 6.29 m
-    assert not in_social_window([at(9.8)], v_max=0.0)[0]
+    assert not (window_distance([at(9.8)], v_max=0.0) < D_SOC)[0]
 
 
 def test_a_pedestrian_walking_away_faster_than_the_robot_leaves_the_window():
     """Walking away at 1.3 m/s from a robot that can drive 1 m/s: the gap grows, so its minimum is now."""
     away = lambda d: obs_with([[1.0 + d, 2.0, 1.3, 0.0]])  # noqa: E731
-    assert in_social_window([away(3.6), away(3.7)], v_max=1.0).tolist() == [True, False]
+    assert (window_distance([away(3.6), away(3.7)], v_max=1.0) < D_SOC).tolist() == [True, False]
     # a pedestrian walking past sideways at 5 m is reachable: sqrt(25 + (1.3 t)^2) - t < 3.66 at t = 2.70
     side = obs_with([[1.0, 7.0, 1.3, 0.0]])
-    assert np.sqrt(25 + (1.3 * 2.7) ** 2) - 2.7 < D_SOC and in_social_window([side], v_max=1.0)[0]
+    assert np.sqrt(25 + (1.3 * 2.7) ** 2) - 2.7 < D_SOC and (window_distance([side], v_max=1.0) < D_SOC)[0]
 
 
 def test_each_gated_axis_has_its_radius_and_yield_is_never_gated():
@@ -65,10 +65,10 @@ def test_padded_and_masked_rows_and_empty_scenes_are_outside():
     empty = obs_with([])
     masked = obs_with([[1.5, 2.0, 0.0, 0.0]], mask=[False])
     near = obs_with([[1.5, 2.0, 0.0, 0.0]])
-    assert in_social_window([empty, masked, near], v_max=1.0).tolist() == [False, False, True]
+    assert (window_distance([empty, masked, near], v_max=1.0) < D_SOC).tolist() == [False, False, True]
     for bad in (-1.0, float("nan")):
         with pytest.raises(ValueError, match="v_max"):
-            in_social_window([near], v_max=bad)
+            window_distance([near], v_max=bad)
 
 
 @pytest.mark.parametrize("gate", [False, True])
@@ -87,7 +87,7 @@ def test_the_planner_samples_neutral_only_where_the_window_is_empty(gate):
     obs = CrowdSim(scene, SimConfig()).observation()
     far = dataclasses.replace(obs, pedestrians=obs.pedestrians.copy())
     far.pedestrians[:, :2] += 100.0
-    assert in_social_window([obs], 1.0)[0] and not in_social_window([far], 1.0)[0]
+    assert (window_distance([obs], 1.0) < D_SOC)[0] and not (window_distance([far], 1.0) < D_SOC)[0]
 
     def candidates(o, **kw):
         p = SoGuDiffPlanner(num_samples=3, ddim_steps=5, **kw)

@@ -65,13 +65,6 @@ def window_distance(observations: Sequence[Observation], v_max: float, look_ahea
     return out
 
 
-def in_social_window(observations: Sequence[Observation], v_max: float, radius: float = D_SOC,
-                     look_ahead: float = T_LOOK) -> np.ndarray:
-    """``[B]`` bool: True where some pedestrian may come within ``radius`` of a path the robot can drive
-    within ``look_ahead``."""
-    return window_distance(observations, v_max, look_ahead) < radius
-
-
 def gate_style(style: np.ndarray, observations: Sequence[Observation], v_max: float) -> np.ndarray:
     """``style [B, 4]`` with each gated axis set to 0 in the steps whose window distance is at least the
     axis' radius (:data:`GATE_RADIUS`)."""
