@@ -1,0 +1,6 @@
+- planner.style={prox:0.5,pass:0,yield:0,group:0}
+- experiment=table2_single_axis
+- suite=geometric
+- planner=sogudiff_gated
+- planner.threads=1
+- run.progress=False
