@@ -4,7 +4,8 @@
 # to a path the robot can drive for them to change the expert's plan (style_gate; planners/sogudiff/style_gate.py).
 # Both stop a style's bias in the robot's frame from keeping the robot turning beside its goal after the
 # pedestrians have gone.
-# Measured on geometric_100 in docs/decisions.md ("The style gate"); the reference tables use sogudiff.yaml.
+# Measured in docs/decisions.md ("The style gate"); the canonical set's table2_gated and fig5_sweep_gated use this
+# file, its paper tables use sogudiff.yaml.
 defaults:
   - sogudiff
   - _self_
