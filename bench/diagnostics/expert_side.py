@@ -27,6 +27,8 @@ from typing import Optional, Sequence
 
 import numpy as np
 
+from bench.diagnostics.openloop import ENCOUNTERS
+
 #: Head-on categories per suite (used when ``categories`` is not given).
 HEAD_ON = {"geometric": ("passing",), "geometric_100": ("passing",), "training": ("oncoming", "overtake"),
            "training_encounters": ("head_on",)}
@@ -43,7 +45,7 @@ def side_flips(suite: str, start: int = 0, stop: Optional[int] = None, categorie
     from envs.scenarios import get_scene, suite_size
     from planners.sogudiff.conditioning import ego_conditioning
     from planners.sogudiff.expert.sampling import SamplingExpert
-    from bench.diagnostics.openloop import ENCOUNTERS, passing_side
+    from bench.diagnostics.openloop import passing_side
 
     size = suite_size(suite)
     stop = size if stop is None else int(stop)
@@ -86,7 +88,7 @@ def main(argv=None) -> None:
     p.add_argument("--stop", type=int, default=None)
     p.add_argument("--categories", nargs="*", default=None)
     p.add_argument("--goal-ahead", type=float, default=None, help="degrees")
-    p.add_argument("--encounter", default="oncoming", choices=["oncoming", "ahead"],
+    p.add_argument("--encounter", default="oncoming", choices=ENCOUNTERS,
                    help="oncoming: head-on passing; ahead: overtaking a pedestrian walking the robot's way")
     args = p.parse_args(argv)
     r = side_flips(args.suite, args.start, args.stop, args.categories, args.goal_ahead, encounter=args.encounter)
